@@ -1,0 +1,13 @@
+add_library(hstsim_core
+  src/error.cpp
+  src/schema.cpp
+  src/state_archive.cpp
+)
+target_include_directories(hstsim_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
+target_include_directories(hstsim_core SYSTEM PUBLIC ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(hstsim_core
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+         SUNDIALS::idas SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU
+  PRIVATE hstsim_project_options)

@@ -1,0 +1,20 @@
+# hstsim_add_gtest(NAME SOURCES a.cpp ... [LIBS ...] [LABELS ...])
+# Labels: "unit" (fast), "validation" (physics against references, default suite),
+# "long" (long validations, excluded by default: ctest -L long runs them).
+function(hstsim_add_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main hstsim_project_options)
+  target_compile_definitions(${name} PRIVATE
+    HSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HSTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(dir core io_config io_hdf5 subsystems coupling app validation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
