@@ -2,6 +2,10 @@ add_library(hstsim_core
   src/error.cpp
   src/schema.cpp
   src/state_archive.cpp
+  src/frame_element.cpp
+  src/structural_integrator.cpp
+  src/modal.cpp
+  src/cosim.cpp
 )
 target_include_directories(hstsim_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,0 +1,146 @@
+#pragma once
+// Co-simulation core: components own their state and advance alone; couplings move interface
+// quantities between them; the scheduler runs macro steps (docs/architecture.md has the
+// picture of one step).
+//
+// Time is kept as an integer count of base macro steps, t = t0 + k·H, so that a run and a
+// run restarted from a checkpoint compute exactly the same instants.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hstsim/core/linalg.hpp"
+#include "hstsim/core/output.hpp"
+#include "hstsim/core/state_archive.hpp"
+#include "hstsim/core/structural_integrator.hpp"
+
+namespace hstsim {
+
+class Component {
+ public:
+  explicit Component(std::string name) : name_(std::move(name)) {}
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  const std::string& name() const { return name_; }
+
+  // Sets the initial state at t0 (inputs from the couplings' first exchange are already set).
+  virtual void initialize(double t0) = 0;
+  // Fixed segment boundary: adaptive integrators restart here, in a fresh run and in a
+  // restarted one alike (software.md), so both take the same steps.
+  virtual void beginSegment(double t) = 0;
+  // Advances the component's own state from t to t + h using only its current inputs.
+  // Runs concurrently with other components under the Jacobi order: touch nothing else.
+  virtual void advance(double t, double h) = 0;
+
+  virtual void declareOutputs(OutputRecorder& out) = 0;
+  virtual void recordOutputs(OutputRecorder& out) = 0;
+
+  // Checkpoint contract: everything needed to continue deterministically from a segment
+  // boundary, under the prefix name() + "/".
+  virtual void saveState(StateArchive& archive) const = 0;
+  virtual void loadState(const StateArchive& archive) = 0;
+
+  virtual IntegratorStatistics statistics() const { return {}; }
+
+ private:
+  std::string name_;
+};
+
+class Coupling {
+ public:
+  // `interval`: exchange every `interval` base macro steps (couplings' natural rates differ
+  // by two orders of magnitude: numerics.md).
+  Coupling(std::string name, int interval);
+  virtual ~Coupling() = default;
+  Coupling(const Coupling&) = delete;
+  Coupling& operator=(const Coupling&) = delete;
+
+  const std::string& name() const { return name_; }
+  int interval() const { return interval_; }
+
+  // Reads the sources' outputs (newest values) and writes the targets' inputs. t is the start
+  // of the macro step whose advance the inputs are for.
+  virtual void exchange(double t) = 0;
+  // Components whose inputs exchange() writes: under Gauss–Seidel the coupling runs just
+  // before the first of them advances.
+  virtual std::vector<const Component*> targets() const = 0;
+
+  virtual void saveState(StateArchive& /*archive*/) const {}
+  virtual void loadState(const StateArchive& /*archive*/) {}
+
+ private:
+  std::string name_;
+  int interval_;
+};
+
+// The seed method's relaxation-factor predictor for interface forces handed across a macro
+// step: f̃_{i+1} = (1 + λ) f_i − λ f_{i−1}; λ = 0 holds the last value.
+class RelaxationPredictor {
+ public:
+  RelaxationPredictor(double lambda, Index size);
+  // Takes the newly exchanged value f_i, returns the prediction for the coming interval.
+  const Vector& update(const Vector& f_now);
+  double lambda() const { return lambda_; }
+  void save(StateArchive& a, const std::string& prefix) const;
+  void load(const StateArchive& a, const std::string& prefix);
+
+ private:
+  double lambda_;
+  Vector previous_, predicted_;
+  bool has_previous_ = false;
+};
+
+enum class SchedulerOrder { kGaussSeidel, kJacobi };
+
+struct SchedulerSettings {
+  double t0 = 0.0;
+  double macro_step = 1e-3;  // base macro step H, s
+  SchedulerOrder order = SchedulerOrder::kGaussSeidel;
+  std::int64_t segment_steps = 100;  // integrators restart every this many macro steps
+  int threads = 1;                   // OpenMP threads for the Jacobi order
+};
+
+class Scheduler {
+ public:
+  explicit Scheduler(const SchedulerSettings& settings);
+
+  // Components advance in the order added (Gauss–Seidel order).
+  void add(Component& c);
+  void add(Coupling& c);
+
+  // First exchange and initial states at t0; then the first segment begins.
+  void initialize();
+  // Restores every component and coupling from `archive` (written by save() at a segment
+  // boundary) and begins the segment there.
+  void restore(const StateArchive& archive);
+  void save(StateArchive& archive) const;
+
+  // One base macro step. Begins a new segment first when the step index is a multiple of
+  // segment_steps.
+  void step();
+
+  std::int64_t stepIndex() const { return step_; }
+  double time() const { return timeAt(step_); }
+  double timeAt(std::int64_t k) const { return settings_.t0 + static_cast<double>(k) * settings_.macro_step; }
+  bool atSegmentBoundary() const { return step_ % settings_.segment_steps == 0; }
+  const SchedulerSettings& settings() const { return settings_; }
+  const std::vector<Component*>& components() const { return components_; }
+
+ private:
+  void beginSegment();
+  bool due(const Coupling& c) const { return step_ % c.interval() == 0; }
+
+  SchedulerSettings settings_;
+  std::vector<Component*> components_;
+  std::vector<Coupling*> couplings_;
+  // Gauss–Seidel: the couplings exchanged just before component i advances.
+  std::vector<std::vector<Coupling*>> before_;
+  std::int64_t step_ = 0;
+  std::int64_t segment_started_ = -1;
+  bool initialized_ = false;
+};
+
+}  // namespace hstsim

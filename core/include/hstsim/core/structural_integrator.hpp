@@ -1,0 +1,120 @@
+#pragma once
+// Implicit integration of a second-order structural system
+//
+//     M q'' + C q' + K q + g(t, q, q') = f(t, q, q')
+//
+// with SUNDIALS IDA (variable-order BDF) and the KLU sparse direct solver. The system is
+// written in first-order residual form y = [q; v],
+//     F1 = q' - v,   F2 = M v' + C v + K q + g - f,
+// and the Jacobian dF/dy + cj dF/dy' = [[cj I, -I], [K + Kt, C + Ct + cj M]] is supplied
+// analytically from values precomputed at construction: a call costs one pass over the
+// non-zeros. IDA calls the linear-solver setup (and KLU refactors numerically, reusing the
+// symbolic analysis) only when cj has drifted or Newton converges slowly, so with a constant
+// maximum step the factorisation is reused over many steps (docs/architecture.md explains
+// why IDA rather than CVODE/ARKODE).
+#include <memory>
+#include <string>
+
+#include "hstsim/core/linalg.hpp"
+#include "hstsim/core/schema.hpp"
+
+namespace hstsim {
+
+struct IntegratorSettings {
+  double rtol = 1e-6;               // relative tolerance, -
+  double atol_displacement = 1e-9;  // absolute tolerance on q, m (or rad)
+  double atol_velocity = 1e-6;      // absolute tolerance on q', m/s
+  double max_step = 1e-3;           // s
+  int max_order = 5;                // BDF order limit 1..5
+
+  template <class V>
+  void visit(V& v);
+};
+
+// The model as the integrator sees it (Chrono's single system interface). Matrices are
+// constant; nonlinear internal forces g and their tangents are optional.
+class SecondOrderSystem {
+ public:
+  virtual ~SecondOrderSystem() = default;
+  virtual const SparseMatrix& mass() const = 0;
+  virtual const SparseMatrix& damping() const = 0;
+  virtual const SparseMatrix& stiffness() const = 0;
+  // Applied load f(t, q, v), written into `f` (already zeroed, size n). Called at every
+  // residual evaluation: must not allocate.
+  virtual void appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const = 0;
+
+  // Nonlinear internal force g(t, q, v) and its tangents Kt = dg/dq, Ct = dg/dv. The
+  // tangents' sparsity pattern is fixed by tangentPattern(); values are written into the
+  // value arrays of `kt` and `ct` (same pattern, compressed). Linear models keep the defaults.
+  virtual bool hasInternalForce() const { return false; }
+  virtual SparseMatrix tangentPattern() const { return {}; }
+  virtual void internalForce(double /*t*/, VectorCRef /*q*/, VectorCRef /*v*/, Vector& /*g*/) const {}
+  virtual void internalTangent(double /*t*/, VectorCRef /*q*/, VectorCRef /*v*/, SparseMatrix& /*kt*/,
+                               SparseMatrix& /*ct*/) const {}
+};
+
+struct IntegratorStatistics {
+  long steps = 0;
+  long residual_evaluations = 0;
+  long jacobian_evaluations = 0;
+  long linear_solver_setups = 0;  // numeric KLU factorisations
+  long nonlinear_iterations = 0;
+  long error_test_failures = 0;
+  long convergence_failures = 0;
+  long reinitialisations = 0;
+
+  IntegratorStatistics& operator+=(const IntegratorStatistics& o);
+};
+
+class StructuralIntegrator {
+ public:
+  struct Impl;  // SUNDIALS objects; opaque so that SUNDIALS headers stay out of models
+  // `subsystem` names the model in error messages. The system must outlive the integrator.
+  StructuralIntegrator(std::string subsystem, const SecondOrderSystem& system, const IntegratorSettings& settings);
+  ~StructuralIntegrator();
+  StructuralIntegrator(const StructuralIntegrator&) = delete;
+  StructuralIntegrator& operator=(const StructuralIntegrator&) = delete;
+
+  Index size() const { return n_; }
+
+  // Starts (or restarts) integration at t from q, v and the consistent acceleration a.
+  // IDA begins again at order 1: call this at fixed segment boundaries only, so that a run
+  // restarted from a checkpoint takes exactly the same steps as an uninterrupted one.
+  void reinit(double t, const Vector& q, const Vector& v, const Vector& a);
+  // Consistent acceleration a = M⁻¹ (f - C v - K q - g) at (t, q, v); M is factorised once.
+  Vector consistentAcceleration(double t, const Vector& q, const Vector& v) const;
+
+  // Integrates to exactly tout (stop time, no interpolation past it). Throws SolverError
+  // naming the subsystem, the time reached and IDA's return flag.
+  void advanceTo(double tout);
+
+  double time() const { return t_; }
+  Eigen::Map<const Vector> displacement() const;
+  Eigen::Map<const Vector> velocity() const;
+  Eigen::Map<const Vector> acceleration() const;
+
+  IntegratorStatistics statistics() const;
+
+ private:
+  IntegratorStatistics segmentStatistics() const;
+  std::string subsystem_;
+  const SecondOrderSystem& system_;
+  IntegratorSettings settings_;
+  Index n_;
+  double t_ = 0;
+  long reinits_ = 0;
+  IntegratorStatistics carried_;  // statistics of earlier segments (IDAReInit resets IDA's counters)
+  std::unique_ptr<Impl> impl_;
+};
+
+template <class V>
+void IntegratorSettings::visit(V& v) {
+  namespace s = schema;
+  v.optional("rtol", rtol, {"-", "IDA relative tolerance"}, s::Range{0.0, 1e-2, true, false});
+  v.optional("atol_displacement", atol_displacement, {"m", "IDA absolute tolerance on displacements"}, s::positive());
+  v.optional("atol_velocity", atol_velocity, {"m/s", "IDA absolute tolerance on velocities"}, s::positive());
+  v.optional("max_step", max_step, {"s", "Largest integration step"}, s::positive());
+  v.optional("max_order", max_order, {"-", "Largest BDF order"}, s::between(1, 5));
+}
+
+}  // namespace hstsim

@@ -1,0 +1,333 @@
+#include "subsystems/bridge/viaduct.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "hstsim/core/error.hpp"
+
+namespace hstsim::bridge {
+
+namespace {
+
+struct Node {
+  Eigen::Vector3d p;
+  bool fixed[6] = {false, false, false, false, false, false};
+  Index dof[6] = {-1, -1, -1, -1, -1, -1};
+};
+
+constexpr int kUx = 0, kUy = 1, kUz = 2, kRx = 3, kRz = 5;
+
+void addSpring(TripletAssembler& a, Index i, Index j, double k) {
+  a.add(i, i, k);
+  a.add(j, j, k);
+  a.add(i, j, -k);
+  a.add(j, i, -k);
+}
+
+std::vector<Index> elementDofs(const Node& a, const Node& b) {
+  std::vector<Index> d(12);
+  for (int k = 0; k < 6; ++k) {
+    d[k] = a.dof[k];
+    d[6 + k] = b.dof[k];
+  }
+  return d;
+}
+
+}  // namespace
+
+ViaductModel::ViaductModel(const ViaductConfig& config) : config_(config) { assemble(); }
+
+void ViaductModel::assemble() {
+  const ViaductConfig& c = config_;
+  const std::size_t nspan = c.spans.size();
+  const int ne = c.elements_per_span;
+  if (nspan == 0) throw InputError("bridge.spans: must list at least one span");
+
+  double x = c.start;
+  for (double L : c.spans) {
+    span_start_.push_back(x);
+    x += L;
+    span_end_.push_back(x);
+  }
+
+  std::vector<Node> nodes;
+  auto addNode = [&](double px, double pz) {
+    Node n;
+    n.p = {px, 0.0, pz};
+    nodes.push_back(n);
+    return nodes.size() - 1;
+  };
+
+  // Girder nodes. Simply supported spans have their own end nodes; a continuous girder
+  // shares them at the supports.
+  std::vector<std::vector<std::size_t>> girder(nspan);
+  for (std::size_t s = 0; s < nspan; ++s) {
+    const double le = c.spans[s] / ne;
+    for (int k = 0; k <= ne; ++k) {
+      if (k == 0 && s > 0 && c.continuous) {
+        girder[s].push_back(girder[s - 1].back());
+        continue;
+      }
+      girder[s].push_back(addNode(span_start_[s] + k * le, 0.0));
+    }
+  }
+
+  // Supports j = 0..nspan: abutments at both ends (ground), piers in between.
+  const bool beam_piers = c.piers.model == PierModel::kBeam;
+  std::vector<std::vector<std::size_t>> pier_nodes(nspan + 1);
+  std::vector<long> support_node(nspan + 1, -1);  // -1: ground
+  for (std::size_t j = 1; j < nspan && beam_piers; ++j) {
+    const double px = span_start_[j];
+    for (int k = 0; k <= c.piers.elements; ++k) {
+      const std::size_t id = addNode(px, -c.piers.height + k * c.piers.height / c.piers.elements);
+      if (k == 0) std::fill(std::begin(nodes[id].fixed), std::end(nodes[id].fixed), true);
+      pier_nodes[j].push_back(id);
+    }
+    support_node[j] = static_cast<long>(pier_nodes[j].back());
+  }
+
+  // Girder ends resting on each support; the fixed (longitudinally restrained) end is the
+  // left end of each simply supported span, or the middle support of a continuous girder.
+  struct End {
+    std::size_t node, support;
+    bool fixed;
+  };
+  std::vector<End> ends;
+  if (c.continuous) {
+    for (std::size_t j = 0; j <= nspan; ++j) {
+      const std::size_t node = j < nspan ? girder[j].front() : girder[nspan - 1].back();
+      ends.push_back({node, j, j == nspan / 2});
+    }
+  } else {
+    for (std::size_t s = 0; s < nspan; ++s) {
+      ends.push_back({girder[s].front(), s, true});
+      ends.push_back({girder[s].back(), s + 1, false});
+    }
+  }
+  if (c.bearings.rigid) {
+    for (const End& e : ends) {
+      Node& n = nodes[e.node];
+      n.fixed[kUy] = n.fixed[kUz] = n.fixed[kRx] = true;
+      if (e.fixed) n.fixed[kUx] = true;
+    }
+  }
+
+  Index ndof = 0;
+  for (Node& n : nodes)
+    for (int k = 0; k < 6; ++k) n.dof[k] = n.fixed[k] ? -1 : ndof++;
+
+  TripletAssembler K(ndof), M(ndof), Cb(ndof);
+  // Girder elements: local axes = global axes (x along the line, z up).
+  FrameSection g{c.girder.youngs_modulus, c.girder.shear_modulus, c.girder.area, c.girder.vertical_inertia,
+                 c.girder.lateral_inertia, c.girder.torsion_constant, c.girder.mass_per_length,
+                 c.girder.polar_inertia_per_length};
+  for (std::size_t s = 0; s < nspan; ++s) {
+    span_first_element_.push_back(deck_.size());
+    const double le = c.spans[s] / ne;
+    const Matrix12 ke = frameStiffnessLocal(g, le), me = frameMassLocal(g, le);
+    for (int k = 0; k < ne; ++k) {
+      DeckElement e{elementDofs(nodes[girder[s][k]], nodes[girder[s][k + 1]]), span_start_[s] + k * le, le};
+      K.addBlock(e.dofs, ke);
+      M.addBlock(e.dofs, me);
+      deck_.push_back(std::move(e));
+    }
+    midspan_dofs_.push_back(std::vector<Index>(nodes[girder[s][ne / 2]].dof, nodes[girder[s][ne / 2]].dof + 6));
+  }
+
+  // Piers: vertical frame elements; local z = global x, so the local "vertical" bending plane
+  // is bending along the line.
+  if (beam_piers) {
+    const PierSet& p = c.piers;
+    FrameSection ps{p.youngs_modulus, p.shear_modulus, p.area, p.longitudinal_inertia, p.lateral_inertia,
+                    p.torsion_constant, p.mass_per_length,
+                    p.mass_per_length * (p.longitudinal_inertia + p.lateral_inertia) / p.area};
+    const double le = p.height / p.elements;
+    const Matrix12 kl = frameStiffnessLocal(ps, le), ml = frameMassLocal(ps, le);
+    for (std::size_t j = 1; j < nspan; ++j) {
+      for (int k = 0; k < p.elements; ++k) {
+        const Node& a = nodes[pier_nodes[j][k]];
+        const Node& b = nodes[pier_nodes[j][k + 1]];
+        const Matrix12 t = frameTransformation(frameRotation(a.p, b.p, Eigen::Vector3d::UnitX()));
+        const std::vector<Index> d = elementDofs(a, b);
+        K.addBlock(d, t.transpose() * kl * t);
+        M.addBlock(d, t.transpose() * ml * t);
+      }
+    }
+  }
+
+  // Bearings: the pair at ±spacing/2 acts on the girder-axis node as translational springs
+  // plus the roll (and, for fixed bearings, yaw) stiffness of the pair.
+  const BearingSet& b = c.bearings;
+  const double arm2 = 0.25 * b.spacing * b.spacing;  // (spacing/2)²
+  for (const End& e : ends) {
+    const Node& gn = nodes[e.node];
+    const long sid = support_node[e.support];
+    auto sup = [&](int k) -> Index { return sid < 0 ? -1 : nodes[sid].dof[k]; };
+    if (!b.rigid) {
+      const double kx = e.fixed ? 2 * b.longitudinal_stiffness : 0.0;
+      const double stiff[6] = {kx, 2 * b.lateral_stiffness, 2 * b.vertical_stiffness,
+                               2 * b.vertical_stiffness * arm2, 0.0, e.fixed ? 2 * b.longitudinal_stiffness * arm2 : 0.0};
+      const double damp[6] = {0.0, 2 * b.lateral_damping, 2 * b.vertical_damping, 2 * b.vertical_damping * arm2, 0.0, 0.0};
+      for (int k = 0; k < 6; ++k) {
+        addSpring(K, gn.dof[k], sup(k), stiff[k]);
+        addSpring(Cb, gn.dof[k], sup(k), damp[k]);
+      }
+    } else if (sid >= 0) {
+      throw InputError("bridge.bearings.rigid: rigid bearings need rigid piers (bridge.piers.model: rigid)");
+    }
+    bearings_.push_back({gn.p.x(), gn.dof[kUz], sup(kUz), b.rigid ? 0.0 : 2 * b.vertical_stiffness,
+                         b.rigid ? 0.0 : 2 * b.vertical_damping});
+  }
+  K_ = K.build();
+  M_ = M.build();
+  const SparseMatrix cb = Cb.build();
+
+  switch (c.damping.model) {
+    case DampingModel::kNone:
+      C_ = cb;
+      break;
+    case DampingModel::kRayleigh: {
+      const auto [alpha, beta] = rayleighCoefficients(c.damping.frequencies[0], c.damping.ratio,
+                                                      c.damping.frequencies[1], c.damping.ratio);
+      C_ = rayleighDamping(M_, K_, alpha, beta) + cb;
+      break;
+    }
+    case DampingModel::kModal: {
+      const int count = static_cast<int>(std::min<Index>(c.damping.modes, ndof));
+      const Modes m = lowestModes(K_, M_, count);
+      C_ = modalDamping(M_, m, Vector::Constant(count, c.damping.ratio)) + cb;
+      break;
+    }
+  }
+  C_.makeCompressed();
+}
+
+void ViaductModel::setLoads(std::span<const DeckLoad> loads) {
+  if (loads.size() > loads_.capacity()) loads_.reserve(loads.size());
+  loads_.assign(loads.begin(), loads.end());
+}
+
+std::size_t ViaductModel::elementAt(double x) const {
+  const auto it = std::upper_bound(span_start_.begin(), span_start_.end(), x);
+  const std::size_t s = it == span_start_.begin() ? 0 : static_cast<std::size_t>(it - span_start_.begin()) - 1;
+  const int ne = config_.elements_per_span;
+  const double le = (span_end_[s] - span_start_[s]) / ne;
+  const long k = std::clamp(static_cast<long>(std::floor((x - span_start_[s]) / le)), 0L, static_cast<long>(ne - 1));
+  return span_first_element_[s] + static_cast<std::size_t>(k);
+}
+
+void ViaductModel::appliedLoad(double t, VectorCRef, VectorCRef, Vector& f) const {
+  const double lo = deckStart(), hi = deckEnd();
+  for (const DeckLoad& l : loads_) {
+    const double x = l.positionAt(t);
+    if (x < lo || x > hi) continue;
+    const DeckElement& e = deck_[elementAt(x)];
+    const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
+    const Eigen::Vector3d arm(0.0, l.y, config_.load_height);
+    const Vector12 fe = framePointLoadLocal(l.force, arm.cross(l.force), xi, e.length);
+    for (int k = 0; k < 12; ++k)
+      if (e.dofs[k] >= 0) f(e.dofs[k]) += fe(k);
+  }
+}
+
+Index ViaductModel::midspanDof(std::size_t span, int d) const { return midspan_dofs_.at(span).at(d); }
+
+DeckMotion ViaductModel::deckMotion(double x, VectorCRef q) const {
+  const DeckElement& e = deck_[elementAt(x)];
+  const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
+  Vector12 d;
+  for (int k = 0; k < 12; ++k) d(k) = e.dofs[k] >= 0 ? q(e.dofs[k]) : 0.0;
+  return {frameDisplacementLocal(d, xi, e.length), (1 - xi) * d(3) + xi * d(9)};
+}
+
+double ViaductModel::bearingVerticalForce(std::size_t i, VectorCRef q, VectorCRef v) const {
+  const Bearing& b = bearings_.at(i);
+  if (b.girder_uz < 0) return 0.0;  // rigid bearing: no bearing element to report
+  const double du = (b.support_uz >= 0 ? q(b.support_uz) : 0.0) - q(b.girder_uz);
+  const double dv = (b.support_uz >= 0 ? v(b.support_uz) : 0.0) - v(b.girder_uz);
+  return b.kz * du + b.cz * dv;
+}
+
+Modes ViaductModel::modes(int count) const { return lowestModes(K_, M_, count); }
+
+// ---------------------------------------------------------------------------------------
+
+Viaduct::Viaduct(std::string name, const ViaductConfig& config)
+    : Component(std::move(name)), model_(config),
+      integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)) {}
+
+void Viaduct::initialize(double t0) {
+  const Vector zero = Vector::Zero(model_.dofCount());
+  integrator_->reinit(t0, zero, zero, integrator_->consistentAcceleration(t0, zero, zero));
+}
+
+void Viaduct::beginSegment(double t) {
+  const Vector q = integrator_->displacement(), v = integrator_->velocity(), a = integrator_->acceleration();
+  integrator_->reinit(t, q, v, a);
+}
+
+void Viaduct::advance(double t, double h) {
+  (void)t;
+  integrator_->advanceTo(t + h);
+}
+
+void Viaduct::declareOutputs(OutputRecorder& out) {
+  std::vector<std::string> spans, bearings;
+  for (std::size_t s = 0; s < model_.spanCount(); ++s) spans.push_back("span_" + std::to_string(s + 1));
+  for (std::size_t b = 0; b < model_.bearingCount(); ++b) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "bearing_%zu_x_%.2f", b + 1, model_.bearingChainage(b));
+    bearings.push_back(buf);
+  }
+  const std::string p = name() + "/";
+  series_uz_ = out.declare({p + "midspan_displacement", "m", "Vertical displacement of the girder axis at each midspan (up positive)", spans});
+  series_az_ = out.declare({p + "midspan_acceleration", "m/s^2", "Vertical acceleration of the girder axis at each midspan", spans});
+  series_uy_ = out.declare({p + "midspan_lateral_displacement", "m", "Lateral displacement of the girder axis at each midspan", spans});
+  series_bearing_ = out.declare({p + "bearing_force", "N",
+                                 "Vertical force of each bearing pair (compression positive, dynamic part about the self-weight equilibrium)", bearings});
+  row_.assign(std::max(model_.spanCount(), model_.bearingCount()), 0.0);
+}
+
+void Viaduct::recordOutputs(OutputRecorder& out) {
+  const auto q = displacement();
+  const auto v = velocity();
+  const auto a = acceleration();
+  const std::size_t ns = model_.spanCount();
+  auto midspan = [&](const Eigen::Map<const Vector>& x, int d) {
+    for (std::size_t s = 0; s < ns; ++s) {
+      const Index i = model_.midspanDof(s, d);
+      row_[s] = i >= 0 ? x(i) : 0.0;
+    }
+    return std::span<const double>(row_.data(), ns);
+  };
+  out.record(series_uz_, midspan(q, 2));
+  out.record(series_az_, midspan(a, 2));
+  out.record(series_uy_, midspan(q, 1));
+  for (std::size_t b = 0; b < model_.bearingCount(); ++b) row_[b] = model_.bearingVerticalForce(b, q, v);
+  out.record(series_bearing_, std::span<const double>(row_.data(), model_.bearingCount()));
+}
+
+void Viaduct::saveState(StateArchive& archive) const {
+  const std::string p = name() + "/";
+  auto put = [&](const char* key, const Eigen::Map<const Vector>& x) {
+    archive.putReals(p + key, std::span<const double>(x.data(), static_cast<std::size_t>(x.size())));
+  };
+  archive.putReal(p + "time", integrator_->time());
+  put("q", displacement());
+  put("v", velocity());
+  put("a", acceleration());
+}
+
+void Viaduct::loadState(const StateArchive& archive) {
+  const std::string p = name() + "/";
+  const Index n = model_.dofCount();
+  auto get = [&](const char* key) {
+    const auto& x = archive.reals(p + key, n);
+    return Vector(Eigen::Map<const Vector>(x.data(), n));
+  };
+  integrator_->reinit(archive.real(p + "time"), get("q"), get("v"), get("a"));
+}
+
+}  // namespace hstsim::bridge

@@ -1,0 +1,140 @@
+#pragma once
+// Case-file description of a viaduct (docs/case-format.md, section `bridge`). Defaults are the
+// Chinese 32 m PC box girder of shared/reference/track_bridge.md §3; values marked [chosen]
+// are not in the reference and were chosen once from the section geometry (docs/validation.md).
+#include <string>
+#include <vector>
+
+#include "hstsim/core/schema.hpp"
+#include "hstsim/core/structural_integrator.hpp"
+
+namespace hstsim::bridge {
+
+struct GirderSection {
+  double youngs_modulus = 3.45e10;            // Pa [seen]
+  double shear_modulus = 1.4375e10;           // Pa, E/(2(1+0.2)) [chosen: ν = 0.2]
+  double area = 8.8;                          // m² [chosen]
+  double vertical_inertia = 12.744;           // m⁴ [seen]
+  double lateral_inertia = 120.0;             // m⁴ [chosen: ≈12 m wide box]
+  double torsion_constant = 25.0;             // m⁴ [chosen]
+  double mass_per_length = 2.972e4;           // kg/m [seen] (girder + secondary dead load)
+  double polar_inertia_per_length = 3.79e5;   // kg·m²/m [chosen: m(b²+h²)/12, b=12, h=3.05]
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("youngs_modulus", youngs_modulus, {"Pa", "Young's modulus"}, s::positive());
+    v.optional("shear_modulus", shear_modulus, {"Pa", "Shear modulus"}, s::positive());
+    v.optional("area", area, {"m^2", "Cross-section area (axial stiffness)"}, s::positive());
+    v.optional("vertical_inertia", vertical_inertia, {"m^4", "Second moment for vertical bending"}, s::positive());
+    v.optional("lateral_inertia", lateral_inertia, {"m^4", "Second moment for lateral bending"}, s::positive());
+    v.optional("torsion_constant", torsion_constant, {"m^4", "Saint-Venant torsion constant"}, s::positive());
+    v.optional("mass_per_length", mass_per_length, {"kg/m", "Mass per length incl. track and secondary dead load"}, s::positive());
+    v.optional("polar_inertia_per_length", polar_inertia_per_length, {"kg*m^2/m", "Rotary inertia about the girder axis per length"}, s::positive());
+  }
+};
+
+struct BearingSet {
+  double vertical_stiffness = 6.0e9;      // N/m per bearing [seen]
+  double vertical_damping = 2.0e6;        // N·s/m per bearing [seen]
+  double lateral_stiffness = 1.0e9;       // N/m per bearing [chosen]
+  double lateral_damping = 0.0;           // N·s/m per bearing
+  double longitudinal_stiffness = 1.0e9;  // N/m per fixed bearing [chosen]; sliding bearings: 0
+  double spacing = 4.4;                   // m between the two bearings of a girder end [chosen]
+  bool rigid = false;                     // true: girder ends pinned (closed-form checks)
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("vertical_stiffness", vertical_stiffness, {"N/m", "Vertical stiffness of one bearing"}, s::positive());
+    v.optional("vertical_damping", vertical_damping, {"N*s/m", "Vertical damping of one bearing"}, s::nonNegative());
+    v.optional("lateral_stiffness", lateral_stiffness, {"N/m", "Lateral stiffness of one bearing"}, s::positive());
+    v.optional("lateral_damping", lateral_damping, {"N*s/m", "Lateral damping of one bearing"}, s::nonNegative());
+    v.optional("longitudinal_stiffness", longitudinal_stiffness, {"N/m", "Longitudinal stiffness of a fixed bearing (sliding ones have none)"}, s::positive());
+    v.optional("spacing", spacing, {"m", "Lateral distance between the two bearings at a girder end"}, s::positive());
+    v.optional("rigid", rigid, {"-", "Pin the girder ends rigidly instead (uz, uy, rx fixed; ux at fixed ends)"});
+  }
+};
+
+enum class PierModel { kRigid, kBeam };
+
+struct PierSet {
+  PierModel model = PierModel::kBeam;
+  double height = 10.0;                     // m [chosen, reference gives 8–20 m]
+  double youngs_modulus = 3.25e10;          // Pa, C35 [chosen]
+  double shear_modulus = 1.354e10;          // Pa [chosen: ν = 0.2]
+  double area = 12.0;                       // m² [chosen]
+  double longitudinal_inertia = 9.0;        // m⁴, bending along the line [chosen]
+  double lateral_inertia = 40.0;            // m⁴, bending across the line [chosen]
+  double torsion_constant = 25.0;           // m⁴ [chosen]
+  double mass_per_length = 3.0e4;           // kg/m [chosen: 2500 kg/m³ × 12 m²]
+  int elements = 4;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.choice("model", model, {{"rigid", PierModel::kRigid}, {"beam", PierModel::kBeam}}, {"-", "rigid: bearings on fixed ground; beam: frame-element piers fixed at the base"});
+    v.optional("height", height, {"m", "Pier height, base to bearing"}, s::positive());
+    v.optional("youngs_modulus", youngs_modulus, {"Pa", "Pier Young's modulus"}, s::positive());
+    v.optional("shear_modulus", shear_modulus, {"Pa", "Pier shear modulus"}, s::positive());
+    v.optional("area", area, {"m^2", "Pier cross-section area"}, s::positive());
+    v.optional("longitudinal_inertia", longitudinal_inertia, {"m^4", "Second moment for bending in the line's direction"}, s::positive());
+    v.optional("lateral_inertia", lateral_inertia, {"m^4", "Second moment for bending across the line"}, s::positive());
+    v.optional("torsion_constant", torsion_constant, {"m^4", "Torsion constant"}, s::positive());
+    v.optional("mass_per_length", mass_per_length, {"kg/m", "Pier mass per height"}, s::positive());
+    v.optional("elements", elements, {"-", "Frame elements per pier"}, s::between(1, 100));
+  }
+};
+
+enum class DampingModel { kNone, kRayleigh, kModal };
+
+struct DampingConfig {
+  DampingModel model = DampingModel::kRayleigh;
+  double ratio = 0.02;                          // - [seen: 0.02–0.05]
+  std::vector<double> frequencies{5.9, 22.9};   // Hz, Rayleigh anchor frequencies
+  int modes = 20;                               // modal damping: number of modes
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.choice("model", model, {{"none", DampingModel::kNone}, {"rayleigh", DampingModel::kRayleigh}, {"modal", DampingModel::kModal}},
+             {"-", "Structural damping: Rayleigh (αM + βK) or modal (ratio on the lowest modes)"});
+    v.optional("ratio", ratio, {"-", "Damping ratio"}, s::between(0.0, 1.0));
+    v.optional("frequencies", frequencies, {"Hz", "Rayleigh: the two frequencies where the ratio is met"}, s::positive());
+    v.optional("modes", modes, {"-", "Modal: number of damped modes"}, s::between(1, 500));
+    v.check(model != DampingModel::kRayleigh || (frequencies.size() == 2 && frequencies[0] != frequencies[1]),
+            "frequencies", "Rayleigh damping needs exactly two distinct frequencies");
+  }
+};
+
+struct ViaductConfig {
+  std::vector<double> spans{32.0};      // m, span lengths from the first abutment on
+  bool continuous = false;              // false: simply supported girders
+  int elements_per_span = 8;            // even, so a node sits at every midspan
+  double start = 0.0;                   // m, chainage of the first abutment
+  double load_height = 1.5;             // m, rail top above the girder centroid [chosen]
+  GirderSection girder;
+  BearingSet bearings;
+  PierSet piers;
+  DampingConfig damping;
+  IntegratorSettings integrator;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("spans", spans, {"m", "Span lengths, from the first abutment on"}, s::positive());
+    v.optional("continuous", continuous, {"-", "Continuous girder over the supports (default: simply supported spans)"});
+    v.optional("elements_per_span", elements_per_span, {"-", "Frame elements per span (even)"}, s::between(2, 1000));
+    v.check(elements_per_span % 2 == 0, "elements_per_span", "must be even so that a node sits at midspan");
+    v.check(!spans.empty(), "spans", "must list at least one span");
+    v.optional("start", start, {"m", "Chainage of the first abutment"});
+    v.optional("load_height", load_height, {"m", "Height of the rail top above the girder centroid (lever arm of lateral loads)"}, s::nonNegative());
+    v.section("girder", girder, {"", "Girder cross-section"});
+    v.section("bearings", bearings, {"", "Bearings (two per girder end)"});
+    v.section("piers", piers, {"", "Piers between spans"});
+    v.section("damping", damping, {"", "Structural damping"});
+    v.section("integrator", integrator, {"", "SUNDIALS IDA settings"});
+  }
+};
+
+}  // namespace hstsim::bridge
