@@ -6,7 +6,8 @@
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_klu.h>
+#include <klu.h>
+#include <sundials/sundials_linearsolver.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "hstsim/core/error.hpp"
@@ -27,31 +28,46 @@ IntegratorStatistics& IntegratorStatistics::operator+=(const IntegratorStatistic
   return *this;
 }
 
+// The Newton systems IDA asks for have the block form
+//     J = [[cj I, -I], [K + Kt, D]],   D = C + Ct + cj M,
+// and are solved through the Schur complement on the displacements,
+//     S x1 = b2 + D b1,   x2 = cj x1 - b1,   S = K + Kt + cj D,
+// which halves the order of the sparse factorisation (S has K's pattern) — the effective
+// stiffness of Newmark-type schemes. S is factorised by KLU (symbolic analysis once, numeric
+// refactorisation at each IDA linear-solver setup). IDA sees this as a custom direct linear
+// solver; its Jacobian callback records cj and the tangents that S is built from.
 struct StructuralIntegrator::Impl {
   SUNContext ctx = nullptr;
   void* ida = nullptr;
   N_Vector y = nullptr, yp = nullptr, atol = nullptr;
-  SUNMatrix jac = nullptr;
-  SUNLinearSolver klu = nullptr;
+  SUNMatrix dummy = nullptr;  // IDA requires a matrix object for a matrix-based solver
+  SUNLinearSolver ls = nullptr;
 
   const SecondOrderSystem* system = nullptr;
+  std::string subsystem;
   Index n = 0;
-  // Jacobian pattern (CSC, 2n x 2n) and values J = j0 + cj * jm (+ tangents at kt_pos/ct_pos).
-  std::vector<sunindextype> col_ptr, row_idx;
-  std::vector<double> j0, jm;
-  std::vector<Index> kt_pos, ct_pos;
+  double cj = 0;
+  // S = K + Kt + cj (C + Ct) + cj² M on the union pattern; *_pos map each term's entries.
+  SparseMatrix S;
+  std::vector<Index> k_pos, c_pos, m_pos, kt_pos;
   mutable SparseMatrix kt, ct;
-  // Work vectors for residual evaluation (no allocation per call).
-  mutable Vector f, g;
+  klu_l_common common{};
+  klu_l_symbolic* symbolic = nullptr;
+  klu_l_numeric* numeric = nullptr;
+  // Work vectors (no allocation per call).
+  mutable Vector f, g, rhs;
+  std::string last_error;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double, Eigen::ColMajor, Index>> mass_factor;
 
   ~Impl() {
     if (ida) IDAFree(&ida);
-    if (klu) SUNLinSolFree(klu);
-    if (jac) SUNMatDestroy(jac);
+    if (ls) SUNLinSolFreeEmpty(ls);
+    if (dummy) SUNMatDestroy(dummy);
     if (y) N_VDestroy(y);
     if (yp) N_VDestroy(yp);
     if (atol) N_VDestroy(atol);
+    if (numeric) klu_l_free_numeric(&numeric, &common);
+    if (symbolic) klu_l_free_symbolic(&symbolic, &common);
     if (ctx) SUNContext_Free(&ctx);
   }
 };
@@ -82,26 +98,74 @@ int idaResidual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user
   return 0;
 }
 
-int idaJacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector /*yp*/, N_Vector /*rr*/, SUNMatrix jac,
-                void* user, N_Vector, N_Vector, N_Vector) {
+// IDA's Jacobian callback: the matrix itself is assembled in reduced form at setup.
+int idaJacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector, N_Vector, SUNMatrix, void* user, N_Vector,
+                N_Vector, N_Vector) {
   auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
-  sunindextype* cp = SUNSparseMatrix_IndexPointers(jac);
-  sunindextype* ri = SUNSparseMatrix_IndexValues(jac);
-  double* val = SUNSparseMatrix_Data(jac);
-  std::copy(im.col_ptr.begin(), im.col_ptr.end(), cp);
-  std::copy(im.row_idx.begin(), im.row_idx.end(), ri);
-  const std::size_t nnz = im.j0.size();
-  for (std::size_t k = 0; k < nnz; ++k) val[k] = im.j0[k] + cj * im.jm[k];
+  im.cj = cj;
   if (im.system->hasInternalForce()) {
     const double* y = N_VGetArrayPointer(yy);
     Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
     std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
     std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
     im.system->internalTangent(t, q, v, im.kt, im.ct);
-    for (std::size_t k = 0; k < im.kt_pos.size(); ++k) val[im.kt_pos[k]] += im.kt.valuePtr()[k];
-    for (std::size_t k = 0; k < im.ct_pos.size(); ++k) val[im.ct_pos[k]] += im.ct.valuePtr()[k];
   }
   return 0;
+}
+
+int schurSetup(SUNLinearSolver ls, SUNMatrix) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(ls->content);
+  const SecondOrderSystem& s = *im.system;
+  double* sv = im.S.valuePtr();
+  std::fill(sv, sv + im.S.nonZeros(), 0.0);
+  const double cj = im.cj, cj2 = cj * cj;
+  const double* kv = s.stiffness().valuePtr();
+  const double* cv = s.damping().valuePtr();
+  const double* mv = s.mass().valuePtr();
+  for (std::size_t k = 0; k < im.k_pos.size(); ++k) sv[im.k_pos[k]] += kv[k];
+  for (std::size_t k = 0; k < im.c_pos.size(); ++k) sv[im.c_pos[k]] += cj * cv[k];
+  for (std::size_t k = 0; k < im.m_pos.size(); ++k) sv[im.m_pos[k]] += cj2 * mv[k];
+  for (std::size_t k = 0; k < im.kt_pos.size(); ++k) sv[im.kt_pos[k]] += im.kt.valuePtr()[k] + cj * im.ct.valuePtr()[k];
+  Index* ap = im.S.outerIndexPtr();
+  Index* ai = im.S.innerIndexPtr();
+  if (!im.numeric) {
+    im.numeric = klu_l_factor(ap, ai, sv, im.symbolic, &im.common);
+    return im.numeric ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
+  }
+  // Numeric refactorisation keeps the pivot order; if cj moved far enough to make it poor,
+  // factorise again with fresh pivoting (SUNDIALS' own KLU wrapper does the same).
+  if (!klu_l_refactor(ap, ai, sv, im.symbolic, im.numeric, &im.common)) return SUNLS_LUFACT_FAIL;
+  klu_l_rcond(im.symbolic, im.numeric, &im.common);
+  if (im.common.rcond < 1e-12) {
+    klu_l_free_numeric(&im.numeric, &im.common);
+    im.numeric = klu_l_factor(ap, ai, sv, im.symbolic, &im.common);
+    if (!im.numeric) return SUNLS_LUFACT_FAIL;
+  }
+  return SUNLS_SUCCESS;
+}
+
+int schurSolve(SUNLinearSolver ls, SUNMatrix, N_Vector xv, N_Vector bv, sunrealtype) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(ls->content);
+  const SecondOrderSystem& s = *im.system;
+  const Index n = im.n;
+  Eigen::Map<const Vector> b1(N_VGetArrayPointer(bv), n), b2(N_VGetArrayPointer(bv) + n, n);
+  Eigen::Map<Vector> x1(N_VGetArrayPointer(xv), n), x2(N_VGetArrayPointer(xv) + n, n);
+  // x and b may be the same vector: form the right-hand side before writing x.
+  im.rhs.noalias() = s.damping() * b1;
+  im.rhs.noalias() += im.cj * (s.mass() * b1);
+  if (s.hasInternalForce()) im.rhs.noalias() += im.ct * b1;
+  im.rhs += b2;
+  im.g = b1;
+  if (!klu_l_solve(im.symbolic, im.numeric, n, 1, im.rhs.data(), &im.common)) return SUNLS_PACKAGE_FAIL_REC;
+  x1 = im.rhs;
+  x2 = im.cj * im.rhs - im.g;
+  return SUNLS_SUCCESS;
+}
+
+// SUNDIALS' messages go into the SolverError instead of straight to stderr.
+void idaErrorHandler(int, const char*, const char* function, char* msg, void* user) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
+  im.last_error = std::string(function) + ": " + msg;
 }
 
 void check(int flag, const std::string& subsystem, double t, const char* call) {
@@ -110,12 +174,21 @@ void check(int flag, const std::string& subsystem, double t, const char* call) {
   }
 }
 
-// Position of entry (row, col) in a CSC structure with sorted row indices.
-Index findEntry(const std::vector<sunindextype>& cp, const std::vector<sunindextype>& ri, Index row, Index col) {
-  auto begin = ri.begin() + cp[col], end = ri.begin() + cp[col + 1];
-  auto it = std::lower_bound(begin, end, row);
-  if (it == end || *it != row) throw std::logic_error("Jacobian pattern misses a tangent entry");
-  return static_cast<Index>(it - ri.begin());
+// Positions of A's entries (in A's CSC order) inside the values of S (A's pattern ⊆ S's).
+std::vector<Index> positionsIn(const SparseMatrix& S, const SparseMatrix& A) {
+  std::vector<Index> pos;
+  pos.reserve(A.nonZeros());
+  const Index* sp = S.outerIndexPtr();
+  const Index* si = S.innerIndexPtr();
+  for (Index c = 0; c < A.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it) {
+      const Index* b = si + sp[c];
+      const Index* e = si + sp[c + 1];
+      const Index* f = std::lower_bound(b, e, it.row());
+      if (f == e || *f != it.row()) throw std::logic_error("effective stiffness pattern misses an entry");
+      pos.push_back(static_cast<Index>(f - si));
+    }
+  return pos;
 }
 
 }  // namespace
@@ -126,6 +199,7 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
       impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
   im.system = &system_;
+  im.subsystem = subsystem_;
   im.n = n_;
   const SparseMatrix& M = system.mass();
   const SparseMatrix& C = system.damping();
@@ -133,58 +207,41 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   if (M.rows() != n_ || M.cols() != n_ || C.rows() != n_ || K.rows() != n_ || C.cols() != n_ || K.cols() != n_) {
     throw std::invalid_argument("structural matrices of '" + subsystem_ + "' differ in size");
   }
+  if (!M.isCompressed() || !C.isCompressed() || !K.isCompressed()) {
+    throw std::invalid_argument("structural matrices of '" + subsystem_ + "' must be compressed");
+  }
   if (system.hasInternalForce()) {
     im.kt = system.tangentPattern();
     im.kt.makeCompressed();
     im.ct = im.kt;
   }
 
-  // Pattern of the 2n x 2n Jacobian: every structural entry, the identity blocks, and the
-  // tangent pattern. j0 holds the parts independent of cj, jm the coefficient of cj.
-  const Index N = 2 * n_;
-  std::vector<Eigen::Triplet<double, Index>> t0, tm;
-  for (Index i = 0; i < n_; ++i) {
-    tm.emplace_back(i, i, 1.0);        // dF1/dq' = I
-    t0.emplace_back(i, n_ + i, -1.0);  // dF1/dv = -I
-  }
-  auto scatter = [&](const SparseMatrix& A, Index col_offset, std::vector<Eigen::Triplet<double, Index>>& out) {
-    for (Index c = 0; c < A.outerSize(); ++c)
-      for (SparseMatrix::InnerIterator it(A, c); it; ++it) out.emplace_back(n_ + it.row(), col_offset + c, it.value());
-  };
-  scatter(K, 0, t0);
-  scatter(C, n_, t0);
-  scatter(M, n_, tm);
-  std::vector<Eigen::Triplet<double, Index>> pattern;
-  for (auto& e : t0) pattern.emplace_back(e.row(), e.col(), 1.0);
-  for (auto& e : tm) pattern.emplace_back(e.row(), e.col(), 1.0);
-  if (system.hasInternalForce()) {
-    scatter(im.kt, 0, pattern);
-    scatter(im.kt, n_, pattern);
-  }
-  SparseMatrix P(N, N);
-  P.setFromTriplets(pattern.begin(), pattern.end());
-  P.makeCompressed();
-  im.col_ptr.assign(P.outerIndexPtr(), P.outerIndexPtr() + N + 1);
-  im.row_idx.assign(P.innerIndexPtr(), P.innerIndexPtr() + P.nonZeros());
-  im.j0.assign(P.nonZeros(), 0.0);
-  im.jm.assign(P.nonZeros(), 0.0);
-  for (auto& e : t0) im.j0[findEntry(im.col_ptr, im.row_idx, e.row(), e.col())] += e.value();
-  for (auto& e : tm) im.jm[findEntry(im.col_ptr, im.row_idx, e.row(), e.col())] += e.value();
-  if (system.hasInternalForce()) {
-    for (Index c = 0; c < im.kt.outerSize(); ++c)
-      for (SparseMatrix::InnerIterator it(im.kt, c); it; ++it) {
-        im.kt_pos.push_back(findEntry(im.col_ptr, im.row_idx, n_ + it.row(), c));
-        im.ct_pos.push_back(findEntry(im.col_ptr, im.row_idx, n_ + it.row(), n_ + c));
-      }
-  }
+  // Union pattern of the effective stiffness S, built once.
+  std::vector<Triplet> pattern;
+  for (const SparseMatrix* A : {&K, &C, &M, static_cast<const SparseMatrix*>(&im.kt)})
+    for (Index c = 0; c < A->outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(*A, c); it; ++it) pattern.emplace_back(it.row(), c, 1.0);
+  im.S.resize(n_, n_);
+  im.S.setFromTriplets(pattern.begin(), pattern.end());
+  im.S.makeCompressed();
+  im.k_pos = positionsIn(im.S, K);
+  im.c_pos = positionsIn(im.S, C);
+  im.m_pos = positionsIn(im.S, M);
+  if (system.hasInternalForce()) im.kt_pos = positionsIn(im.S, im.kt);
   im.f.setZero(n_);
   im.g.setZero(n_);
+  im.rhs.setZero(n_);
+
+  klu_l_defaults(&im.common);
+  im.symbolic = klu_l_analyze(n_, im.S.outerIndexPtr(), im.S.innerIndexPtr(), &im.common);
+  if (!im.symbolic) throw SolverError(subsystem_, 0.0, im.common.status, "KLU symbolic analysis failed");
 
   im.mass_factor.compute(M);
   if (im.mass_factor.info() != Eigen::Success) {
     throw SolverError(subsystem_, 0.0, -1, "mass matrix is not positive definite (a DOF without mass?)");
   }
 
+  const Index N = 2 * n_;
   if (SUNContext_Create(nullptr, &im.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   im.y = N_VNew_Serial(N, im.ctx);
   im.yp = N_VNew_Serial(N, im.ctx);
@@ -201,14 +258,27 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   check(IDAInit(im.ida, idaResidual, 0.0, im.y, im.yp), subsystem_, 0.0, "IDAInit");
   check(IDASetUserData(im.ida, &im), subsystem_, 0.0, "IDASetUserData");
   check(IDASVtolerances(im.ida, settings_.rtol, im.atol), subsystem_, 0.0, "IDASVtolerances");
-  im.jac = SUNSparseMatrix(N, N, static_cast<sunindextype>(im.j0.size()), CSC_MAT, im.ctx);
-  im.klu = SUNLinSol_KLU(im.y, im.jac, im.ctx);
-  if (!im.jac || !im.klu) throw std::runtime_error("cannot create the KLU linear solver");
-  check(IDASetLinearSolver(im.ida, im.klu, im.jac), subsystem_, 0.0, "IDASetLinearSolver");
+
+  im.dummy = SUNSparseMatrix(N, N, 1, CSC_MAT, im.ctx);
+  im.ls = SUNLinSolNewEmpty(im.ctx);
+  if (!im.dummy || !im.ls) throw std::runtime_error("cannot create the linear solver");
+  im.ls->content = &im;
+  im.ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  im.ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  im.ls->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  im.ls->ops->setup = schurSetup;
+  im.ls->ops->solve = schurSolve;
+  check(IDASetLinearSolver(im.ida, im.ls, im.dummy), subsystem_, 0.0, "IDASetLinearSolver");
   check(IDASetJacFn(im.ida, idaJacobian), subsystem_, 0.0, "IDASetJacFn");
   check(IDASetMaxStep(im.ida, settings_.max_step), subsystem_, 0.0, "IDASetMaxStep");
   check(IDASetMaxOrd(im.ida, settings_.max_order), subsystem_, 0.0, "IDASetMaxOrd");
-  check(IDASetMaxNumSteps(im.ida, 100000), subsystem_, 0.0, "IDASetMaxNumSteps");
+  // Per advanceTo call (one macro step): thousands of steps inside one macro step mean the
+  // solution has blown up, not that the problem is hard.
+  check(IDASetMaxNumSteps(im.ida, 5000), subsystem_, 0.0, "IDASetMaxNumSteps");
+  check(IDASetErrHandlerFn(im.ida, idaErrorHandler, &im), subsystem_, 0.0, "IDASetErrHandlerFn");
+  // Refactorise only when cj has moved by more than this fraction; in between, Newton runs
+  // with the previous matrix (IDA rescales the correction by 2/(1 + cj/cj_old)).
+  check(IDASetDeltaCjLSetup(im.ida, settings_.refactor_cj_change), subsystem_, 0.0, "IDASetDeltaCjLSetup");
 }
 
 StructuralIntegrator::~StructuralIntegrator() = default;
@@ -250,7 +320,8 @@ void StructuralIntegrator::advanceTo(double tout) {
   const int flag = IDASolve(im.ida, tout, &tret, im.y, im.yp, IDA_NORMAL);
   if (flag < 0) {
     t_ = tret;
-    throw SolverError(subsystem_, tret, flag, std::string("IDASolve: ") + IDAGetReturnFlagName(flag));
+    throw SolverError(subsystem_, tret, flag,
+                      std::string(IDAGetReturnFlagName(flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
   }
   t_ = tout;
 }

@@ -7,11 +7,11 @@
 // written in first-order residual form y = [q; v],
 //     F1 = q' - v,   F2 = M v' + C v + K q + g - f,
 // and the Jacobian dF/dy + cj dF/dy' = [[cj I, -I], [K + Kt, C + Ct + cj M]] is supplied
-// analytically from values precomputed at construction: a call costs one pass over the
-// non-zeros. IDA calls the linear-solver setup (and KLU refactors numerically, reusing the
-// symbolic analysis) only when cj has drifted or Newton converges slowly, so with a constant
-// maximum step the factorisation is reused over many steps (docs/architecture.md explains
-// why IDA rather than CVODE/ARKODE).
+// analytically. Its systems are solved through the Schur complement on the displacements,
+// the effective stiffness S = K + Kt + cj (C + Ct) + cj² M, factorised by KLU: symbolic
+// analysis once, a numeric refactorisation only when cj has drifted by more than
+// `refactor_cj_change` or Newton converges slowly, so the factorisation is reused over many
+// steps (docs/architecture.md explains why IDA rather than CVODE/ARKODE).
 #include <memory>
 #include <string>
 
@@ -26,6 +26,7 @@ struct IntegratorSettings {
   double atol_velocity = 1e-6;      // absolute tolerance on q', m/s
   double max_step = 1e-3;           // s
   int max_order = 5;                // BDF order limit 1..5
+  double refactor_cj_change = 0.9;  // relative change of IDA's cj that triggers a refactorisation
 
   template <class V>
   void visit(V& v);
@@ -115,6 +116,9 @@ void IntegratorSettings::visit(V& v) {
   v.optional("atol_velocity", atol_velocity, {"m/s", "IDA absolute tolerance on velocities"}, s::positive());
   v.optional("max_step", max_step, {"s", "Largest integration step"}, s::positive());
   v.optional("max_order", max_order, {"-", "Largest BDF order"}, s::between(1, 5));
+  v.optional("refactor_cj_change", refactor_cj_change,
+             {"-", "Relative change of IDA's coefficient cj beyond which the effective stiffness is refactorised"},
+             s::Range{0.0, 10.0, true, false});
 }
 
 }  // namespace hstsim

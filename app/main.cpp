@@ -1,0 +1,130 @@
+// hstsim command line. Exit codes: 0 ok, 1 bad input, 2 solver failure, 3 I/O error,
+// 130 interrupted (a checkpoint was written; continue with `hstsim restart DIR`).
+#include <cstdio>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <H5public.h>
+#include <klu.h>
+#include <omp.h>
+#include <sundials/sundials_version.h>
+#include <yaml-cpp/yaml.h>
+
+#include "app/report.hpp"
+#include "app/runner.hpp"
+#include "hstsim/build_info.hpp"
+#include "hstsim/core/error.hpp"
+#include "hstsim/io/config_visitors.hpp"
+
+using namespace hstsim;
+
+namespace {
+
+void printInfo() {
+  char sundials[64] = "?";
+  SUNDIALSGetVersion(sundials, sizeof sundials);
+  unsigned maj = 0, min = 0, rel = 0;
+  H5get_libversion(&maj, &min, &rel);
+  std::printf("hstsim %s (git %s, %s build, %s%s)\n", build::kVersion, build::kGitRevision, build::kBuildType,
+              build::kCompiler, build::kSanitized ? ", ASan+UBSan" : "");
+  std::printf("  SUNDIALS     %s (IDA, KLU sparse direct solver, 64-bit indices)\n", sundials);
+  std::printf("  SuiteSparse  KLU %d.%d.%d\n", KLU_MAIN_VERSION, KLU_SUB_VERSION, KLU_SUBSUB_VERSION);
+  std::printf("  HDF5         %u.%u.%u (serial)\n", maj, min, rel);
+  std::printf("  Eigen        %s\n", build::kEigenVersion);
+  std::printf("  yaml-cpp     %s\n", build::kYamlCppVersion);
+  std::printf("  CLI11        %s\n", CLI11_VERSION);
+  std::printf("  nlohmann     %d.%d.%d\n", NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
+  std::printf("  OpenMP       %d, %d threads available\n", _OPENMP, omp_get_max_threads());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"hstsim — dynamics of the coupled train, track, bridge and catenary system"};
+  cli.require_subcommand(1);
+  cli.set_version_flag("--version", std::string("hstsim ") + build::kVersion);
+
+  app::RunOptions run_opts;
+  std::string restart_cp;
+  auto* run = cli.add_subcommand("run", "Run a case");
+  run->add_option("case", run_opts.case_file, "Case file (YAML)")->required();
+  run->add_option("-o,--output", run_opts.output_dir, "Output folder (default results/<case name>)");
+  run->add_option("--threads", run_opts.threads, "OpenMP threads (default: the case's simulation.threads)")->check(CLI::Range(1, 1024));
+  run->add_option("--set", run_opts.overrides, "Override a case value: key.path=value (repeatable)");
+  run->add_flag("--overwrite", run_opts.overwrite, "Replace the results already in the output folder");
+  run->add_option("--restart", restart_cp, "Continue from this checkpoint file instead");
+  bool quiet = false;
+  run->add_flag("-q,--quiet", quiet, "No progress line");
+
+  std::string validate_case;
+  std::vector<std::string> validate_sets;
+  auto* validate = cli.add_subcommand("validate", "Check a case and print the effective configuration");
+  validate->add_option("case", validate_case, "Case file (YAML)")->required();
+  validate->add_option("--set", validate_sets, "Override a case value: key.path=value (repeatable)");
+
+  std::string restart_dir;
+  int restart_threads = 0;
+  auto* restart = cli.add_subcommand("restart", "Continue an interrupted run from its newest checkpoint");
+  restart->add_option("dir", restart_dir, "Run folder (holds results.h5 and checkpoints/)")->required();
+  restart->add_option("--threads", restart_threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+  restart->add_flag("-q,--quiet", quiet, "No progress line");
+
+  std::string report_file;
+  bool report_json = false;
+  auto* report = cli.add_subcommand("report", "Key results of a run");
+  report->add_option("results", report_file, "results.h5 of a run (or its folder)")->required();
+  report->add_flag("--json", report_json, "JSON output (keys in docs/report.md)");
+
+  auto* info = cli.add_subcommand("info", "Versions of hstsim and its dependencies");
+
+  std::string schema_out;
+  auto* schema = cli.add_subcommand("schema", "Print the case-file reference (Markdown)");
+  (void)schema;
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
+  }
+
+  try {
+    if (*run) {
+      run_opts.progress = !quiet;
+      if (!restart_cp.empty()) run_opts.restart_checkpoint = restart_cp;
+      return app::run(run_opts);
+    }
+    if (*validate) {
+      const app::CaseConfig c = app::loadCase(validate_case, validate_sets);
+      std::cout << io::writeConfig(c);
+      std::fprintf(stderr, "%s: valid\n", validate_case.c_str());
+      return 0;
+    }
+    if (*restart) return app::restart(restart_dir, restart_threads, !quiet);
+    if (*report) {
+      std::filesystem::path p = report_file;
+      if (std::filesystem::is_directory(p)) p = app::resultsPath(p);
+      const auto j = app::buildReport(p);
+      if (report_json) {
+        std::cout << j.dump(2) << "\n";
+      } else {
+        std::cout << app::formatReport(j);
+      }
+      return 0;
+    }
+    if (*info) {
+      printInfo();
+      return 0;
+    }
+    if (*schema) {
+      std::cout << io::documentSchema(app::CaseConfig{}, "");
+      return 0;
+    }
+  } catch (const Error& e) {
+    std::fprintf(stderr, "hstsim: error: %s\n", e.what());
+    return static_cast<int>(e.exitCode());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hstsim: internal error: %s\n", e.what());
+    return static_cast<int>(ExitCode::kSolverFailure);
+  }
+  return 0;
+}

@@ -1,0 +1,130 @@
+#include "app/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "hstsim/core/error.hpp"
+#include "hstsim/io/results_file.hpp"
+
+namespace hstsim::app {
+
+namespace {
+constexpr double kDeckAccelerationCutoffHz = 30.0;  // EN 1990 A2.4.4.2.1: frequencies up to 30 Hz
+constexpr double kBallastlessLimit = 5.0;          // m/s², EN 1990 A2.4.4.2.1 (direct fastened track)
+
+double maxAbs(const Eigen::VectorXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
+std::vector<double> zeroPhaseLowPass(const std::vector<double>& x, double fs, double fc) {
+  if (x.size() < 3 || fc >= 0.5 * fs) return x;
+  // Bilinear-transform Butterworth biquad (RBJ cookbook form, Q = 1/√2).
+  const double w = 2 * std::numbers::pi * fc / fs, c = std::cos(w), a = std::sin(w) / std::sqrt(2.0);
+  const double a0 = 1 + a;
+  const double b0 = (1 - c) / 2 / a0, b1 = (1 - c) / a0, b2 = b0, a1 = -2 * c / a0, a2 = (1 - a) / a0;
+  auto pass = [&](std::vector<double>& y) {
+    // Start from the steady state of the first sample to avoid an artificial step.
+    double x1 = y[0], x2 = y[0], y1 = y[0], y2 = y[0];
+    for (double& v : y) {
+      const double out = b0 * v + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
+      x2 = x1, x1 = v, y2 = y1, y1 = out;
+      v = out;
+    }
+  };
+  std::vector<double> y = x;
+  pass(y);
+  std::reverse(y.begin(), y.end());
+  pass(y);
+  std::reverse(y.begin(), y.end());
+  return y;
+}
+
+nlohmann::json buildReport(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such results file");
+  const io::ResultsReader r(path);
+  nlohmann::json j;
+  auto attr = [&](const char* name) { return r.hasAttribute(name) ? r.attribute(name) : std::string(); };
+  auto num = [&](const char* name) { return r.hasAttribute(name) ? r.numericAttribute(name) : 0.0; };
+  j["case"] = {{"name", attr("case_name")}, {"description", attr("case_description")}};
+  const Eigen::MatrixXd t = r.read("time");
+  const double wall = num("wall_time_s"), simulated = num("simulated_time_s");
+  j["run"] = {{"hstsim_version", attr("hstsim_version")},
+              {"completed", num("completed") == 1.0},
+              {"start_time_s", t.rows() ? t(0, 0) : 0.0},
+              {"end_time_s", t.rows() ? t(t.rows() - 1, 0) : 0.0},
+              {"output_rows", t.rows()},
+              {"wall_time_s", wall},
+              {"macro_steps", num("macro_steps")},
+              {"real_time_factor", wall > 0 ? simulated / wall : 0.0}};
+
+  const auto series = r.seriesPaths();
+  auto has = [&](const std::string& s) { return std::find(series.begin(), series.end(), s) != series.end(); };
+  if (has("bridge/midspan_displacement")) {
+    const Eigen::MatrixXd u = r.read("bridge/midspan_displacement");
+    const Eigen::MatrixXd a = r.read("bridge/midspan_acceleration");
+    const double fs = t.rows() > 1 ? (t.rows() - 1) / (t(t.rows() - 1, 0) - t(0, 0)) : 0.0;
+    nlohmann::json spans = nlohmann::json::array();
+    double worst_u = 0, worst_a = 0, worst_af = 0;
+    for (Eigen::Index s = 0; s < u.cols(); ++s) {
+      const Eigen::VectorXd us = u.col(s), as = a.col(s);
+      std::vector<double> av(as.data(), as.data() + as.size());
+      const std::vector<double> af = fs > 0 ? zeroPhaseLowPass(av, fs, kDeckAccelerationCutoffHz) : av;
+      double amax_f = 0;
+      for (double v : af) amax_f = std::max(amax_f, std::abs(v));
+      const double down = us.size() ? std::max(0.0, -us.minCoeff()) : 0.0;
+      const double up = us.size() ? std::max(0.0, us.maxCoeff()) : 0.0;
+      spans.push_back({{"span", s + 1},
+                       {"max_deflection_m", down},
+                       {"max_uplift_m", up},
+                       {"max_acceleration_m_s2", maxAbs(as)},
+                       {"max_acceleration_30hz_m_s2", amax_f}});
+      worst_u = std::max(worst_u, down);
+      worst_a = std::max(worst_a, maxAbs(as));
+      worst_af = std::max(worst_af, amax_f);
+    }
+    nlohmann::json b = {{"spans", spans},
+                        {"max_deflection_m", worst_u},
+                        {"max_acceleration_m_s2", worst_a},
+                        {"max_acceleration_30hz_m_s2", worst_af},
+                        {"acceleration_limit_m_s2", kBallastlessLimit},
+                        {"acceleration_ok", worst_af <= kBallastlessLimit}};
+    if (has("bridge/bearing_force")) b["max_bearing_force_N"] = maxAbs(r.read("bridge/bearing_force").reshaped());
+    j["bridge"] = b;
+  }
+  return j;
+}
+
+std::string formatReport(const nlohmann::json& j) {
+  std::ostringstream o;
+  char line[256];
+  o << "case: " << j["case"]["name"].get<std::string>() << "\n";
+  const auto& run = j["run"];
+  std::snprintf(line, sizeof line, "run: t = %.4g .. %.4g s, %s, %.1fx real time\n", run["start_time_s"].get<double>(),
+                run["end_time_s"].get<double>(), run["completed"].get<bool>() ? "completed" : "NOT completed",
+                run["real_time_factor"].get<double>());
+  o << line;
+  if (j.contains("bridge")) {
+    const auto& b = j["bridge"];
+    o << "bridge midspans:\n  span   max deflection [mm]   max uplift [mm]   max accel [m/s2]   max accel <=30 Hz [m/s2]\n";
+    for (const auto& s : b["spans"]) {
+      std::snprintf(line, sizeof line, "  %4d   %19.3f   %15.3f   %16.3f   %24.3f\n", s["span"].get<int>(),
+                    1e3 * s["max_deflection_m"].get<double>(), 1e3 * s["max_uplift_m"].get<double>(),
+                    s["max_acceleration_m_s2"].get<double>(), s["max_acceleration_30hz_m_s2"].get<double>());
+      o << line;
+    }
+    std::snprintf(line, sizeof line,
+                  "  worst: deflection %.3f mm, deck acceleration %.3f m/s2 (<=30 Hz; EN 1990 limit %.1f m/s2: %s)\n",
+                  1e3 * b["max_deflection_m"].get<double>(), b["max_acceleration_30hz_m_s2"].get<double>(),
+                  b["acceleration_limit_m_s2"].get<double>(), b["acceleration_ok"].get<bool>() ? "ok" : "EXCEEDED");
+    o << line;
+    if (b.contains("max_bearing_force_N")) {
+      std::snprintf(line, sizeof line, "  max dynamic bearing force %.1f kN\n", 1e-3 * b["max_bearing_force_N"].get<double>());
+      o << line;
+    }
+  }
+  return o.str();
+}
+
+}  // namespace hstsim::app

@@ -1,0 +1,302 @@
+#include "app/runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "app/progress.hpp"
+#include "app/simulation.hpp"
+#include "hstsim/build_info.hpp"
+#include "hstsim/core/error.hpp"
+#include "hstsim/io/checkpoint_store.hpp"
+#include "hstsim/io/config_tree.hpp"
+#include "hstsim/io/config_visitors.hpp"
+#include "hstsim/io/results_file.hpp"
+
+namespace hstsim::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<int> g_signal{0};
+
+extern "C" void onSignal(int sig) {
+  if (g_signal.exchange(sig) != 0) {
+    // A second signal: the user insists; stop now (the last checkpoint stays usable).
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+}
+
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction sa{};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_{}, old_term_{};
+};
+
+void writeFileAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    f << text;
+    f.flush();
+    if (!f) throw IoError("cannot write " + tmp.string());
+  }
+  const int fd = ::open(tmp.c_str(), O_RDONLY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) throw IoError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError(path.string() + ": cannot read");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string nowIso() {
+  const std::time_t t = std::time(nullptr);
+  char b[32];
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return b;
+}
+
+double peakMemoryMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
+// The macro-step loop shared by fresh and restarted runs.
+class Run {
+ public:
+  Run(const CaseConfig& cfg, std::string effective_yaml, fs::path dir, int threads, bool progress)
+      : cfg_(cfg), effective_(std::move(effective_yaml)), dir_(std::move(dir)), plan_(stepPlan(cfg)),
+        sim_(cfg, threads), progress_(cfg.simulation.start_time, cfg.simulation.duration, progress),
+        store_(checkpointDir(dir_), cfg.checkpoint.keep) {}
+
+  int start() {
+    results_ = io::ResultsFile::create(resultsPath(dir_), resultsOptions());
+    describeRun();
+    sim_.declareOutputs(*results_);
+    sim_.scheduler().initialize();
+    sim_.recordOutputs(*results_);  // row 0: the initial state
+    return loop();
+  }
+
+  int resume(const fs::path& checkpoint) {
+    const StateArchive archive = io::CheckpointStore::read(checkpoint);
+    if (archive.string("case/effective") != effective_) {
+      throw InputError(checkpoint.string() + ": checkpoint belongs to a different case than " +
+                       effectiveCasePath(dir_).string());
+    }
+    std::map<std::string, std::int64_t> rows;
+    const std::string prefix = "output/rows/";
+    for (const auto& [key, value] : archive.allInts())
+      if (key.rfind(prefix, 0) == 0) rows[key.substr(prefix.size())] = value.at(0);
+    results_ = io::ResultsFile::reopenForRestart(resultsPath(dir_), resultsOptions(), rows);
+    sim_.declareOutputs(*results_);
+    sim_.scheduler().initialize();
+    sim_.scheduler().restore(archive);
+    results_->setAttribute("restarted_from", checkpoint.string());
+    std::fprintf(stderr, "hstsim: continuing from %s (t = %.6g s)\n", checkpoint.c_str(), sim_.scheduler().time());
+    return loop();
+  }
+
+ private:
+  io::ResultsOptions resultsOptions() const {
+    io::ResultsOptions o;
+    o.block_rows = cfg_.output.block_rows;
+    o.compression = cfg_.output.compression;
+    return o;
+  }
+
+  void describeRun() {
+    results_->setAttribute("hstsim_version", build::kVersion);
+    results_->setAttribute("git_revision", build::kGitRevision);
+    results_->setAttribute("build", std::string(build::kBuildType) + ", " + build::kCompiler +
+                                        ", SUNDIALS " + build::kSundialsVersion + ", HDF5 " + build::kHdf5Version +
+                                        ", Eigen " + build::kEigenVersion);
+    results_->setAttribute("effective_case", effective_);
+    results_->setAttribute("case_name", cfg_.info.name);
+    results_->setAttribute("case_description", cfg_.info.description);
+    results_->setAttribute("started_at", nowIso());
+    results_->setAttribute("random_seeds", "none (this case has no random inputs)");
+    results_->setAttribute("completed", 0.0);
+  }
+
+  void checkpoint() {
+    results_->flush();  // the file on disk now holds every row the checkpoint counts
+    StateArchive a;
+    sim_.scheduler().save(a);
+    for (const auto& [path, n] : results_->rowCounts()) a.putInt("output/rows/" + path, n);
+    a.putString("case/effective", effective_);
+    last_checkpoint_ = store_.write(a, sim_.scheduler().time(), sim_.scheduler().stepIndex());
+  }
+
+  int loop() {
+    Scheduler& sch = sim_.scheduler();
+    SignalGuard signals;
+    // Test hooks (tests/app): a real SIGKILL or SIGTERM raised at a chosen macro step, so the
+    // interruption tests hit a known place between checkpoints instead of a timing race.
+    const char* kill_hook = std::getenv("HSTSIM_TEST_KILL_AT_STEP");
+    const char* term_hook = std::getenv("HSTSIM_TEST_SIGNAL_AT_STEP");
+    const long kill_at = kill_hook ? std::atol(kill_hook) : -1;
+    const long term_at = term_hook ? std::atol(term_hook) : -1;
+    using clock = std::chrono::steady_clock;
+    const auto wall0 = clock::now();
+    double integrate_s = 0, output_s = 0;
+    const std::int64_t first = sch.stepIndex();
+    int code = 0;
+    try {
+      while (sch.stepIndex() < plan_.total) {
+        const auto t0 = clock::now();
+        sch.step();
+        const auto t1 = clock::now();
+        const std::int64_t k = sch.stepIndex();
+        if (k % plan_.output_every == 0) sim_.recordOutputs(*results_);
+        if (k % plan_.checkpoint_every == 0 && k < plan_.total) checkpoint();
+        output_s += std::chrono::duration<double>(clock::now() - t1).count();
+        integrate_s += std::chrono::duration<double>(t1 - t0).count();
+        progress_.update(sch.time());
+        if (k == kill_at) std::raise(SIGKILL);
+        if (k == term_at) std::raise(SIGTERM);
+        if (g_signal != 0 && sch.atSegmentBoundary() && k < plan_.total) {
+          checkpoint();
+          code = static_cast<int>(ExitCode::kInterrupted);
+          break;
+        }
+      }
+    } catch (const SolverError&) {
+      // Keep every row computed so far; the last checkpoint is untouched.
+      progress_.finish();
+      results_->setAttribute("failed_at", sch.time());
+      results_->close();
+      std::fprintf(stderr, "\nhstsim: results up to the failure are in %s\n", resultsPath(dir_).c_str());
+      if (!last_checkpoint_.empty()) std::fprintf(stderr, "hstsim: the last checkpoint is intact: %s\n", last_checkpoint_.c_str());
+      throw;
+    }
+    progress_.finish();
+    const double wall = std::chrono::duration<double>(clock::now() - wall0).count();
+    const double simulated = sch.timeAt(sch.stepIndex()) - sch.timeAt(first);
+    const IntegratorStatistics st = sim_.statistics();
+    results_->setAttribute("completed", code == 0 ? 1.0 : 0.0);
+    results_->setAttribute("wall_time_s", wall);
+    results_->setAttribute("simulated_time_s", simulated);
+    results_->setAttribute("macro_steps", static_cast<double>(sch.stepIndex() - first));
+    results_->setAttribute("integrator_steps", static_cast<double>(st.steps));
+    results_->setAttribute("integration_time_s", integrate_s);
+    results_->setAttribute("output_time_s", output_s);
+    results_->setAttribute("peak_memory_mib", peakMemoryMiB());
+    results_->flush();
+    results_->close();
+
+    std::fprintf(stderr, "\n");
+    if (code != 0) {
+      std::fprintf(stderr, "hstsim: interrupted at t = %.6g s; checkpoint %s\n", sch.time(), last_checkpoint_.c_str());
+      std::fprintf(stderr, "hstsim: continue with: hstsim restart %s\n", dir_.c_str());
+    }
+    std::fprintf(stderr,
+                 "summary: simulated %.6g s in %.3f s wall (%.1fx real time); %lld macro steps, %ld integrator "
+                 "steps, %ld KLU factorisations; integration %.1f %%, output %.1f %%; peak memory %.0f MiB\n",
+                 simulated, wall, simulated / wall, static_cast<long long>(sch.stepIndex() - first), st.steps,
+                 st.linear_solver_setups, 100 * integrate_s / wall, 100 * output_s / wall, peakMemoryMiB());
+    std::fprintf(stderr, "results: %s\n", resultsPath(dir_).c_str());
+    std::fprintf(stderr, "checkpoints: %s\n", checkpointDir(dir_).c_str());
+    return code;
+  }
+
+  CaseConfig cfg_;
+  std::string effective_;
+  fs::path dir_;
+  StepPlan plan_;
+  Simulation sim_;
+  Progress progress_;
+  io::CheckpointStore store_;
+  std::unique_ptr<io::ResultsFile> results_;
+  fs::path last_checkpoint_;
+};
+
+int resolveThreads(int requested, const CaseConfig& c) { return requested > 0 ? requested : c.simulation.threads; }
+
+}  // namespace
+
+CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overrides) {
+  const io::ConfigTree tree = io::ConfigTree::load(file, overrides);
+  CaseConfig c;
+  io::readConfig(tree, c);
+  return c;
+}
+
+int run(const RunOptions& o) {
+  if (o.restart_checkpoint) {
+    const fs::path cp = fs::absolute(*o.restart_checkpoint);
+    const fs::path dir = cp.parent_path().parent_path();
+    const std::string effective = readFile(effectiveCasePath(dir));
+    CaseConfig cfg;
+    io::readConfig(io::ConfigTree::parse(effective, effectiveCasePath(dir).string()), cfg);
+    Run r(cfg, effective, dir, resolveThreads(o.threads, cfg), o.progress);
+    return r.resume(cp);
+  }
+  // Everything that can be wrong with the input is found before anything is written.
+  const CaseConfig cfg = loadCase(o.case_file, o.overrides);
+  const std::string effective = io::writeConfig(cfg);
+  const fs::path dir = o.output_dir.empty() ? fs::path("results") / cfg.info.name : o.output_dir;
+  {
+    Simulation probe(cfg, 1);  // model-level checks (e.g. bearings vs piers) throw InputError here
+  }
+  if (fs::exists(resultsPath(dir)) && !o.overwrite) {
+    throw InputError(resultsPath(dir).string() + " exists: choose another folder with -o, add --overwrite, or continue it with 'hstsim restart " + dir.string() + "'");
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create " + dir.string() + ": " + ec.message());
+  if (o.overwrite) {
+    fs::remove(resultsPath(dir), ec);
+    fs::remove_all(checkpointDir(dir), ec);
+  }
+  writeFileAtomically(effectiveCasePath(dir), effective);
+  Run r(cfg, effective, dir, resolveThreads(o.threads, cfg), o.progress);
+  return r.start();
+}
+
+int restart(const fs::path& dir, int threads, bool progress) {
+  const auto latest = io::CheckpointStore(checkpointDir(dir), 1 << 30).latest();
+  if (!latest) throw InputError(checkpointDir(dir).string() + ": no checkpoint to continue from");
+  RunOptions o;
+  o.restart_checkpoint = *latest;
+  o.threads = threads;
+  o.progress = progress;
+  return run(o);
+}
+
+}  // namespace hstsim::app

@@ -1,0 +1,181 @@
+// End-to-end tests of the hstsim command line: bad input, restart equality (clean stop,
+// SIGTERM and kill -9), thread-count independence, solver failure, report.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "hstsim/io/checkpoint_store.hpp"
+#include "hstsim/io/results_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+fs::path scratch(const std::string& name) {
+  static const std::string run_id = std::to_string(::getpid());
+  fs::path p = fs::temp_directory_path() / ("hstsim_cli_" + run_id) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Runs hstsim with `args` (shell words) in `cwd`; env assignments may precede.
+Result runHstsim(const std::string& args, const std::string& env = "", const fs::path& cwd = HSTSIM_APP_TEST_DIR) {
+  static int counter = 0;
+  const fs::path out = scratch("io_" + std::to_string(counter) + ".out");
+  const fs::path err = scratch("io_" + std::to_string(counter++) + ".err");
+  const std::string cmd = "cd '" + cwd.string() + "' && " + env + " '" + HSTSIM_EXE + "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), slurp(out), slurp(err)};
+}
+
+// Every dataset of two results files, compared bit for bit.
+void expectIdenticalResults(const fs::path& a, const fs::path& b) {
+  const hstsim::io::ResultsReader ra(a), rb(b);
+  ASSERT_EQ(ra.seriesPaths(), rb.seriesPaths());
+  for (const std::string& s : ra.seriesPaths()) {
+    const Eigen::MatrixXd x = ra.read(s), y = rb.read(s);
+    ASSERT_EQ(x.rows(), y.rows()) << s;
+    ASSERT_EQ(x.cols(), y.cols()) << s;
+    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), sizeof(double) * x.size())) << "series " << s << " differs";
+  }
+}
+
+const std::string kShort = "cases/short.yaml";
+
+}  // namespace
+
+TEST(Cli, BrokenCaseFilesGiveTheirMessageAndExitCode1) {
+  int checked = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(HSTSIM_APP_TEST_DIR) / "broken_cases")) {
+    const std::string text = slurp(e.path());
+    const std::string tag = "# expect: ";
+    ASSERT_EQ(text.rfind(tag, 0), 0u) << e.path() << " must start with '" << tag << "'";
+    const std::string expected = text.substr(tag.size(), text.find('\n') - tag.size());
+    const Result r = runHstsim("validate broken_cases/" + e.path().filename().string());
+    EXPECT_EQ(r.code, 1) << e.path() << "\n" << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\ngot: " << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(Cli, BadInputWritesNothing) {
+  const fs::path dir = scratch("bad_input_run");
+  const Result r = runHstsim("run broken_cases/negative_span.yaml -q -o '" + dir.string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_FALSE(fs::exists(dir)) << "a rejected case must leave no output behind";
+  const Result s = runHstsim("run " + kShort + " -q -o '" + dir.string() + "' --set bridge.spans[7]=32");
+  EXPECT_EQ(s.code, 1);
+  EXPECT_NE(s.err.find("--set:1:"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(dir));
+  const Result u = runHstsim("run no_such_case.yaml -q -o '" + dir.string() + "'");
+  EXPECT_EQ(u.code, 1);
+  EXPECT_NE(u.err.find("no_such_case.yaml"), std::string::npos) << u.err;
+}
+
+TEST(Cli, ValidatePrintsTheEffectiveCaseWithOverrides) {
+  const Result r = runHstsim("validate " + kShort + " --set simulation.order=jacobi --set bridge.spans=[30,30]");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("order: jacobi"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("spans: [30, 30]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("elements_per_span: 8"), std::string::npos) << "defaults are part of the effective case";
+}
+
+TEST(Cli, ExistingResultsAreNotOverwritten) {
+  const fs::path dir = scratch("no_overwrite");
+  ASSERT_EQ(runHstsim("run " + kShort + " -q -o '" + dir.string() + "' --set simulation.duration=0.1").code, 0);
+  const Result again = runHstsim("run " + kShort + " -q -o '" + dir.string() + "'");
+  EXPECT_EQ(again.code, 1);
+  EXPECT_NE(again.err.find("--overwrite"), std::string::npos) << again.err;
+}
+
+TEST(Cli, RestartAfterSigtermAndKill9IsBitwiseIdentical) {
+  const fs::path ref = scratch("restart_ref"), term = scratch("restart_term"), killed = scratch("restart_kill");
+  ASSERT_EQ(runHstsim("run " + kShort + " -q -o '" + ref.string() + "'").code, 0);
+
+  // SIGTERM at step 250: the run goes on to the next segment boundary (step 300), writes a
+  // checkpoint there and exits 130.
+  const Result t = runHstsim("run " + kShort + " -q -o '" + term.string() + "'", "HSTSIM_TEST_SIGNAL_AT_STEP=250");
+  EXPECT_EQ(t.code, 130) << t.err;
+  EXPECT_NE(t.err.find("hstsim restart"), std::string::npos) << t.err;
+  const auto cps = hstsim::io::CheckpointStore(term / "checkpoints", 100).list();
+  ASSERT_FALSE(cps.empty());
+  EXPECT_EQ(hstsim::io::CheckpointStore::step(cps.back()), 300);
+  const Result tr = runHstsim("restart '" + term.string() + "' -q");
+  ASSERT_EQ(tr.code, 0) << tr.err;
+  expectIdenticalResults(ref / "results.h5", term / "results.h5");
+
+  // kill -9 at step 517: between the checkpoint at step 400 and the next, with rows written
+  // after the checkpoint that the restart must discard.
+  const Result k = runHstsim("run " + kShort + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=517");
+  EXPECT_EQ(k.code, 128 + 9) << k.err;
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+}
+
+TEST(Cli, ResultsDoNotDependOnTheThreadCount) {
+  const fs::path one = scratch("threads_1"), two = scratch("threads_2");
+  ASSERT_EQ(runHstsim("run " + kShort + " -q --threads 1 --set simulation.order=jacobi -o '" + one.string() + "'").code, 0);
+  ASSERT_EQ(runHstsim("run " + kShort + " -q --threads 2 --set simulation.order=jacobi -o '" + two.string() + "'").code, 0);
+  expectIdenticalResults(one / "results.h5", two / "results.h5");
+}
+
+TEST(Cli, SolverFailureExitsWith2AndKeepsTheLastCheckpoint) {
+  // An absurd axle load overflows the deck response once the first axle is on the bridge
+  // (at ~0.3 s, after the checkpoint at 0.2 s): IDA fails and the run must say where and when.
+  const fs::path dir = scratch("solver_failure");
+  const Result r = runHstsim("run " + kShort + " -q -o '" + dir.string() +
+                          "' --set train.start=-30 --set train.formation.axle_load=1e308");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("subsystem 'bridge'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("flag -"), std::string::npos) << r.err;
+  const auto latest = hstsim::io::CheckpointStore(dir / "checkpoints", 100).latest();
+  ASSERT_TRUE(latest.has_value());
+  EXPECT_NO_THROW(hstsim::io::CheckpointStore::read(*latest));
+  const hstsim::io::ResultsReader results(dir / "results.h5");  // rows up to the failure survive
+  EXPECT_GT(results.read("time").rows(), 100);
+}
+
+TEST(Cli, ReportGivesKeyResultsAsJson) {
+  const fs::path dir = scratch("report");
+  ASSERT_EQ(runHstsim("run " + kShort + " -q -o '" + dir.string() + "'").code, 0);
+  const Result r = runHstsim("report '" + (dir / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key : {"\"bridge\"", "\"spans\"", "\"max_deflection_m\"", "\"max_acceleration_30hz_m_s2\"",
+                          "\"real_time_factor\"", "\"completed\": true"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  const Result text = runHstsim("report '" + dir.string() + "'");
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("bridge midspans"), std::string::npos);
+  EXPECT_EQ(runHstsim("report '" + (dir / "nothing.h5").string() + "'").code, 1);
+}
+
+TEST(Cli, InfoNamesEveryDependency) {
+  const Result r = runHstsim("info");
+  ASSERT_EQ(r.code, 0);
+  for (const char* dep : {"SUNDIALS", "KLU", "HDF5", "Eigen", "yaml-cpp", "OpenMP"})
+    EXPECT_NE(r.out.find(dep), std::string::npos) << dep;
+}

@@ -1,0 +1,4 @@
+bridge:
+  spans: [{length: 30}]
+  damping:
+    frequencies: [5.7]

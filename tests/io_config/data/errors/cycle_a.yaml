@@ -1,0 +1,2 @@
+include: cycle_b.yaml
+simulation: {end_time: 1}

@@ -1,0 +1,2 @@
+bridge:
+  include: parts/bad_spans.yaml

@@ -1,0 +1,2 @@
+bridge:
+  include: nowhere.yaml

@@ -1,0 +1,1 @@
+include: {file: x.yaml}

@@ -1,0 +1,2 @@
+simulation:
+  end_time: 1

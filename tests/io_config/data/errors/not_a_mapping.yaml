@@ -1,0 +1,3 @@
+bridge:
+  spans: [{length: 30}]
+  damping: rayleigh

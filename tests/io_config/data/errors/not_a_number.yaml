@@ -1,0 +1,3 @@
+bridge:
+  spans:
+    - length: abc

@@ -1,0 +1,4 @@
+bridge:
+  spans:
+    - length: 30
+    - length: -32

@@ -1,0 +1,2 @@
+spans:
+  - length: -32

@@ -1,0 +1,5 @@
+simulation:
+  end_time: 1
+bridge:
+  spans:
+    - lenght: 30
