@@ -272,9 +272,6 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   check(IDASetJacFn(im.ida, idaJacobian), subsystem_, 0.0, "IDASetJacFn");
   check(IDASetMaxStep(im.ida, settings_.max_step), subsystem_, 0.0, "IDASetMaxStep");
   check(IDASetMaxOrd(im.ida, settings_.max_order), subsystem_, 0.0, "IDASetMaxOrd");
-  // Per advanceTo call (one macro step): thousands of steps inside one macro step mean the
-  // solution has blown up, not that the problem is hard.
-  check(IDASetMaxNumSteps(im.ida, 5000), subsystem_, 0.0, "IDASetMaxNumSteps");
   check(IDASetErrHandlerFn(im.ida, idaErrorHandler, &im), subsystem_, 0.0, "IDASetErrHandlerFn");
   // Refactorise only when cj has moved by more than this fraction; in between, Newton runs
   // with the previous matrix (IDA rescales the correction by 2/(1 + cj/cj_old)).
@@ -316,6 +313,10 @@ void StructuralIntegrator::advanceTo(double tout) {
   if (reinits_ == 0) throw std::logic_error("StructuralIntegrator::advanceTo before reinit");
   if (tout <= t_) return;
   check(IDASetStopTime(im.ida, tout), subsystem_, t_, "IDASetStopTime");
+  // Step budget of this call: 20 times what the maximum step needs, plus room for a few
+  // discontinuities. Far more steps mean the solution has blown up, not a hard problem.
+  const double budget = 2000.0 + 20.0 * (tout - t_) / settings_.max_step;
+  check(IDASetMaxNumSteps(im.ida, static_cast<long>(std::min(budget, 1e9))), subsystem_, t_, "IDASetMaxNumSteps");
   double tret = t_;
   const int flag = IDASolve(im.ida, tout, &tret, im.y, im.yp, IDA_NORMAL);
   if (flag < 0) {
