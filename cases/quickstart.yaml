@@ -8,11 +8,11 @@ case:
 
 simulation:
   duration: 6.0          # s: the last axle leaves the bridge at 5.3 s, then free vibration
-  macro_step: 1.0e-3     # s
+  macro_step: 2.0e-3     # s
   order: gauss_seidel
 
 output:
-  interval: 1.0e-3       # s (1 kHz: deck accelerations up to 30 Hz are well resolved)
+  interval: 2.0e-3       # s (500 Hz: deck accelerations up to 30 Hz are well resolved)
 
 checkpoint:
   segment: 0.1           # s
@@ -33,10 +33,14 @@ bridge:
     ratio: 0.02
     frequencies: [5.7, 22.9]     # Hz: first two vertical modes of a span
   integrator:
+    # Fixed-step SDIRK2 (ARKODE): the matrix is factorised once for the whole run. Against
+    # adaptive BDF (IDA, rtol 1e-6, 1 ms) the key results agree within 0.3 %
+    # (docs/validation.md); switch to method: bdf for error-controlled steps.
+    method: sdirk
+    max_step: 2.0e-3             # s, the fixed step
     rtol: 1.0e-6
     atol_displacement: 1.0e-9    # m
     atol_velocity: 1.0e-7        # m/s
-    max_step: 1.0e-3             # s
 
 train:
   speed: 97.2222222222222        # m/s = 350 km/h

@@ -5,6 +5,7 @@ add_library(hstsim_core
   src/frame_element.cpp
   src/structural_integrator.cpp
   src/modal.cpp
+  src/serial_vector_ops.cpp
   src/cosim.cpp
 )
 target_include_directories(hstsim_core PUBLIC
@@ -13,5 +14,5 @@ target_include_directories(hstsim_core PUBLIC
 target_include_directories(hstsim_core SYSTEM PUBLIC ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(hstsim_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-         SUNDIALS::idas SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU
+         SUNDIALS::idas SUNDIALS::arkode SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu KLU::KLU
   PRIVATE hstsim_project_options)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <arkode/arkode_arkstep.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -11,6 +12,7 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include "hstsim/core/error.hpp"
+#include "serial_vector_ops.hpp"
 
 static_assert(sizeof(sunindextype) == sizeof(hstsim::Index), "hstsim::Index must match sunindextype");
 
@@ -35,13 +37,22 @@ IntegratorStatistics& IntegratorStatistics::operator+=(const IntegratorStatistic
 // which halves the order of the sparse factorisation (S has K's pattern) — the effective
 // stiffness of Newmark-type schemes. S is factorised by KLU (symbolic analysis once, numeric
 // refactorisation at each IDA linear-solver setup). IDA sees this as a custom direct linear
-// solver; its Jacobian callback records cj and the tangents that S is built from.
+// solver that embeds its matrix: at setup it reads cj (or γ) and the current state from the
+// integrator and builds S, with the model's tangents, itself.
 struct StructuralIntegrator::Impl {
   SUNContext ctx = nullptr;
   void* ida = nullptr;
   N_Vector y = nullptr, yp = nullptr, atol = nullptr;
-  SUNMatrix dummy = nullptr;  // IDA requires a matrix object for a matrix-based solver
-  SUNLinearSolver ls = nullptr;
+  SUNLinearSolver ls = nullptr;  // matrix-embedded: S lives in this solver, not in a SUNMatrix
+  // ARKODE (method sdirk): the mass "matrix" diag(I, M) has its own solver on M's KLU factors.
+  void* ark = nullptr;
+  SUNLinearSolver mass_ls = nullptr;
+  bool use_ark = false;
+  double factored_cj = -1.0;
+  long factorisations = 0;    // numeric KLU factorisations of S (both methods)
+  int solves_since_refresh = 0;
+  SUNMatrix mass_dummy = nullptr;
+  SUNMatrix dummy = nullptr;  // IDA needs a matrix object for a matrix-based solver (S is not stored in it)  // cj of the factorisation in `numeric` (linear models reuse it)
 
   const SecondOrderSystem* system = nullptr;
   std::string subsystem;
@@ -54,6 +65,8 @@ struct StructuralIntegrator::Impl {
   klu_l_common common{};
   klu_l_symbolic* symbolic = nullptr;
   klu_l_numeric* numeric = nullptr;
+  klu_l_symbolic* mass_symbolic = nullptr;
+  klu_l_numeric* mass_numeric = nullptr;
   // Work vectors (no allocation per call).
   mutable Vector f, g, rhs;
   std::string last_error;
@@ -61,8 +74,13 @@ struct StructuralIntegrator::Impl {
 
   ~Impl() {
     if (ida) IDAFree(&ida);
+    if (ark) ARKStepFree(&ark);
     if (ls) SUNLinSolFreeEmpty(ls);
     if (dummy) SUNMatDestroy(dummy);
+    if (mass_dummy) SUNMatDestroy(mass_dummy);
+    if (mass_ls) SUNLinSolFreeEmpty(mass_ls);
+    if (mass_numeric) klu_l_free_numeric(&mass_numeric, &common);
+    if (mass_symbolic) klu_l_free_symbolic(&mass_symbolic, &common);
     if (y) N_VDestroy(y);
     if (yp) N_VDestroy(yp);
     if (atol) N_VDestroy(atol);
@@ -98,24 +116,13 @@ int idaResidual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user
   return 0;
 }
 
-// IDA's Jacobian callback: the matrix itself is assembled in reduced form at setup.
-int idaJacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector, N_Vector, SUNMatrix, void* user, N_Vector,
-                N_Vector, N_Vector) {
-  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
-  im.cj = cj;
-  if (im.system->hasInternalForce()) {
-    const double* y = N_VGetArrayPointer(yy);
-    Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
-    std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
-    std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
-    im.system->internalTangent(t, q, v, im.kt, im.ct);
-  }
-  return 0;
-}
-
-int schurSetup(SUNLinearSolver ls, SUNMatrix) {
-  auto& im = *static_cast<StructuralIntegrator::Impl*>(ls->content);
+// Builds S for the current cj (tangents already evaluated) and factorises it.
+int factorise(StructuralIntegrator::Impl& im) {
   const SecondOrderSystem& s = *im.system;
+  // A linear model's matrix depends on cj only: the factorisation in hand is reused as is.
+  // (A relative change below 1e-12 is the round-off of a stop-time-shortened step.)
+  if (!s.hasInternalForce() && im.numeric && std::abs(im.cj / im.factored_cj - 1.0) < 1e-12) return SUNLS_SUCCESS;
+  im.factored_cj = im.cj;
   double* sv = im.S.valuePtr();
   std::fill(sv, sv + im.S.nonZeros(), 0.0);
   const double cj = im.cj, cj2 = cj * cj;
@@ -128,6 +135,7 @@ int schurSetup(SUNLinearSolver ls, SUNMatrix) {
   for (std::size_t k = 0; k < im.kt_pos.size(); ++k) sv[im.kt_pos[k]] += im.kt.valuePtr()[k] + cj * im.ct.valuePtr()[k];
   Index* ap = im.S.outerIndexPtr();
   Index* ai = im.S.innerIndexPtr();
+  ++im.factorisations;
   if (!im.numeric) {
     im.numeric = klu_l_factor(ap, ai, sv, im.symbolic, &im.common);
     return im.numeric ? SUNLS_SUCCESS : SUNLS_LUFACT_FAIL;
@@ -144,12 +152,70 @@ int schurSetup(SUNLinearSolver ls, SUNMatrix) {
   return SUNLS_SUCCESS;
 }
 
+// IDA (matrix-based): its Jacobian callback has just recorded cj and the tangents.
+int schurSetup(SUNLinearSolver ls, SUNMatrix) { return factorise(*static_cast<StructuralIntegrator::Impl*>(ls->content)); }
+
+// IDA's Jacobian callback: S itself is assembled in reduced form by schurSetup.
+int idaJacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector, N_Vector, SUNMatrix, void* user, N_Vector,
+                N_Vector, N_Vector) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
+  im.cj = cj;
+  if (im.system->hasInternalForce()) {
+    const double* y = N_VGetArrayPointer(yy);
+    Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
+    std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
+    std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
+    im.system->internalTangent(t, q, v, im.kt, im.ct);
+  }
+  return 0;
+}
+
+// ARKODE (matrix-embedded: SUNDIALS 6.4 calls no setup for such solvers). Before each solve,
+// S is rebuilt when γ has changed and, for nonlinear models, every 20 solves with the
+// tangents at the current state (ARKODE's own default Jacobian age).
+int arkRefresh(StructuralIntegrator::Impl& im) {
+  double gamma = 0;
+  ARKStepGetCurrentGamma(im.ark, &gamma);
+  const double cj = 1.0 / gamma;
+  const bool nonlinear = im.system->hasInternalForce();
+  const bool cj_changed = !im.numeric || std::abs(cj / im.factored_cj - 1.0) >= 1e-12;
+  if (!cj_changed && (!nonlinear || ++im.solves_since_refresh < 20)) return SUNLS_SUCCESS;
+  im.cj = cj;
+  im.solves_since_refresh = 0;
+  if (nonlinear) {
+    N_Vector ycur = nullptr;
+    double t = 0;
+    ARKStepGetCurrentState(im.ark, &ycur);
+    ARKStepGetCurrentTime(im.ark, &t);
+    const double* y = N_VGetArrayPointer(ycur);
+    Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
+    std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
+    std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
+    im.system->internalTangent(t, q, v, im.kt, im.ct);
+  }
+  return factorise(im);
+}
+
 int schurSolve(SUNLinearSolver ls, SUNMatrix, N_Vector xv, N_Vector bv, sunrealtype) {
   auto& im = *static_cast<StructuralIntegrator::Impl*>(ls->content);
   const SecondOrderSystem& s = *im.system;
   const Index n = im.n;
   Eigen::Map<const Vector> b1(N_VGetArrayPointer(bv), n), b2(N_VGetArrayPointer(bv) + n, n);
   Eigen::Map<Vector> x1(N_VGetArrayPointer(xv), n), x2(N_VGetArrayPointer(xv) + n, n);
+  if (im.use_ark) {
+    if (const int r = arkRefresh(im); r != SUNLS_SUCCESS) return r;
+    // [[I, -γI], [γ(K+Kt), M + γ(C+Ct)]] x = b:  S x2 = cj² b2 - cj (K+Kt) b1,  x1 = b1 + γ x2.
+    const double cj = im.cj;
+    im.rhs.noalias() = s.stiffness() * b1;
+    if (s.hasInternalForce()) im.rhs.noalias() += im.kt * b1;
+    im.rhs *= -cj;
+    im.rhs.noalias() += (cj * cj) * b2;
+    im.g = b1;
+    if (!klu_l_solve(im.symbolic, im.numeric, n, 1, im.rhs.data(), &im.common)) return SUNLS_PACKAGE_FAIL_REC;
+    x2 = im.rhs;
+    x1 = im.g + im.rhs / cj;
+    return SUNLS_SUCCESS;
+  }
   // x and b may be the same vector: form the right-hand side before writing x.
   im.rhs.noalias() = s.damping() * b1;
   im.rhs.noalias() += im.cj * (s.mass() * b1);
@@ -162,7 +228,55 @@ int schurSolve(SUNLinearSolver ls, SUNMatrix, N_Vector xv, N_Vector bv, sunrealt
   return SUNLS_SUCCESS;
 }
 
+// ARKODE right-hand side of diag(I, M) y' = [v; f - C v - K q - g].
+int arkRhs(sunrealtype t, N_Vector yy, N_Vector ydot, void* user) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
+  const Index n = im.n;
+  const double* y = N_VGetArrayPointer(yy);
+  double* d = N_VGetArrayPointer(ydot);
+  Eigen::Map<const Vector> q(y, n), v(y + n, n);
+  Eigen::Map<Vector> d1(d, n), d2(d + n, n);
+  const SecondOrderSystem& s = *im.system;
+  im.f.setZero();
+  s.appliedLoad(t, q, v, im.f);
+  d2 = im.f;
+  d2.noalias() -= s.damping() * v;
+  d2.noalias() -= s.stiffness() * q;
+  if (s.hasInternalForce()) {
+    im.g.setZero();
+    s.internalForce(t, q, v, im.g);
+    d2 -= im.g;
+  }
+  d1 = v;
+  return 0;
+}
+
+// diag(I, M) times a vector, for ARKODE's stage residuals.
+int massTimes(N_Vector xv, N_Vector mx, sunrealtype, void* user) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
+  const Index n = im.n;
+  Eigen::Map<const Vector> x1(N_VGetArrayPointer(xv), n), x2(N_VGetArrayPointer(xv) + n, n);
+  Eigen::Map<Vector> y1(N_VGetArrayPointer(mx), n), y2(N_VGetArrayPointer(mx) + n, n);
+  y1 = x1;
+  y2.noalias() = im.system->mass() * x2;
+  return 0;
+}
+
+int massSolve(SUNLinearSolver ls, SUNMatrix, N_Vector xv, N_Vector bv, sunrealtype) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(ls->content);
+  const Index n = im.n;
+  if (xv != bv) N_VScale(1.0, bv, xv);
+  double* x = N_VGetArrayPointer(xv);
+  return klu_l_solve(im.mass_symbolic, im.mass_numeric, n, 1, x + n, &im.common) ? SUNLS_SUCCESS
+                                                                                  : SUNLS_PACKAGE_FAIL_REC;
+}
+
 // SUNDIALS' messages go into the SolverError instead of straight to stderr.
+void arkErrorHandler(int, const char*, const char* function, char* msg, void* user) {
+  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
+  im.last_error = std::string(function) + ": " + msg;
+}
+
 void idaErrorHandler(int, const char*, const char* function, char* msg, void* user) {
   auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
   im.last_error = std::string(function) + ": " + msg;
@@ -246,6 +360,7 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   im.y = N_VNew_Serial(N, im.ctx);
   im.yp = N_VNew_Serial(N, im.ctx);
   im.atol = N_VNew_Serial(N, im.ctx);
+  for (N_Vector v : {im.y, im.yp, im.atol}) detail::installFastSerialOps(v);  // clones inherit them
   N_VConst(0.0, im.y);
   N_VConst(0.0, im.yp);
   double* at = N_VGetArrayPointer(im.atol);
@@ -253,21 +368,61 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
     at[i] = settings_.atol_displacement;
     at[n_ + i] = settings_.atol_velocity;
   }
+  im.use_ark = settings_.method == IntegrationMethod::kSdirk;
+  im.ls = SUNLinSolNewEmpty(im.ctx);
+  if (!im.ls) throw std::runtime_error("cannot create the linear solver");
+  im.ls->content = &im;
+  // ARKODE would rebuild M - γJ in a SUNMatrix at every setup; embedding the matrix avoids it.
+  if (im.use_ark) {
+    im.ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
+  } else {
+    im.ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  }
+  im.ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  im.ls->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+  im.ls->ops->setup = schurSetup;
+  im.ls->ops->solve = schurSolve;
+
+  if (im.use_ark) {
+    // Fixed-step L-stable SDIRK (2 stages, order 2): no error control, so load
+    // discontinuities cost nothing extra, and a constant matrix is factorised once.
+    SparseMatrix mc = M;  // KLU takes non-const arrays
+    im.mass_symbolic = klu_l_analyze(n_, mc.outerIndexPtr(), mc.innerIndexPtr(), &im.common);
+    im.mass_numeric = im.mass_symbolic ? klu_l_factor(mc.outerIndexPtr(), mc.innerIndexPtr(), mc.valuePtr(), im.mass_symbolic, &im.common) : nullptr;
+    if (!im.mass_numeric) throw SolverError(subsystem_, 0.0, im.common.status, "KLU factorisation of the mass matrix failed");
+    im.ark = ARKStepCreate(nullptr, arkRhs, 0.0, im.y, im.ctx);
+    if (!im.ark) throw std::runtime_error("ARKStepCreate failed");
+    auto ack = [&](int flag, const char* call) {
+      if (flag < 0) throw SolverError(subsystem_, 0.0, flag, std::string(call) + " failed: " + ARKStepGetReturnFlagName(flag));
+    };
+    ack(ARKStepSetUserData(im.ark, &im), "ARKStepSetUserData");
+    ack(ARKStepSVtolerances(im.ark, settings_.rtol, im.atol), "ARKStepSVtolerances");
+    ack(ARKStepSetTableNum(im.ark, ARKODE_SDIRK_2_1_2, ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    ack(ARKStepSetFixedStep(im.ark, settings_.max_step), "ARKStepSetFixedStep");
+    ack(ARKStepSetLinearSolver(im.ark, im.ls, nullptr), "ARKStepSetLinearSolver");
+    im.mass_ls = SUNLinSolNewEmpty(im.ctx);
+    im.mass_ls->content = &im;
+    im.mass_ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; };
+    // ARKODE hands an embedded mass solver its M·x routine; ours solves with M's factors.
+    im.mass_ls->ops->setatimes = [](SUNLinearSolver, void*, SUNATimesFn) { return SUNLS_SUCCESS; };
+    im.mass_ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    im.mass_ls->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
+    im.mass_ls->ops->setup = [](SUNLinearSolver, SUNMatrix) { return SUNLS_SUCCESS; };
+    im.mass_ls->ops->solve = massSolve;
+    ack(ARKStepSetMassLinearSolver(im.ark, im.mass_ls, nullptr, SUNFALSE), "ARKStepSetMassLinearSolver");
+    ack(ARKStepSetMassTimes(im.ark, nullptr, massTimes, &im), "ARKStepSetMassTimes");
+    // A linear model: one Newton iteration with the exact matrix solves each stage.
+    if (!system.hasInternalForce()) ack(ARKStepSetLinear(im.ark, 0), "ARKStepSetLinear");
+    ack(ARKStepSetErrHandlerFn(im.ark, arkErrorHandler, &im), "ARKStepSetErrHandlerFn");
+    return;
+  }
+
   im.ida = IDACreate(im.ctx);
   if (!im.ida) throw std::runtime_error("IDACreate failed");
   check(IDAInit(im.ida, idaResidual, 0.0, im.y, im.yp), subsystem_, 0.0, "IDAInit");
   check(IDASetUserData(im.ida, &im), subsystem_, 0.0, "IDASetUserData");
   check(IDASVtolerances(im.ida, settings_.rtol, im.atol), subsystem_, 0.0, "IDASVtolerances");
-
   im.dummy = SUNSparseMatrix(N, N, 1, CSC_MAT, im.ctx);
-  im.ls = SUNLinSolNewEmpty(im.ctx);
-  if (!im.dummy || !im.ls) throw std::runtime_error("cannot create the linear solver");
-  im.ls->content = &im;
-  im.ls->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
-  im.ls->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
-  im.ls->ops->initialize = [](SUNLinearSolver) { return SUNLS_SUCCESS; };
-  im.ls->ops->setup = schurSetup;
-  im.ls->ops->solve = schurSolve;
   check(IDASetLinearSolver(im.ida, im.ls, im.dummy), subsystem_, 0.0, "IDASetLinearSolver");
   check(IDASetJacFn(im.ida, idaJacobian), subsystem_, 0.0, "IDASetJacFn");
   check(IDASetMaxStep(im.ida, settings_.max_step), subsystem_, 0.0, "IDASetMaxStep");
@@ -296,14 +451,19 @@ Vector StructuralIntegrator::consistentAcceleration(double t, const Vector& q, c
 void StructuralIntegrator::reinit(double t, const Vector& q, const Vector& v, const Vector& a) {
   Impl& im = *impl_;
   if (q.size() != n_ || v.size() != n_ || a.size() != n_) throw std::invalid_argument("reinit: state size mismatch");
-  if (reinits_ > 0) carried_ += segmentStatistics();
+  if (reinits_ > 0 && !im.use_ark) carried_ += segmentStatistics();  // IDAReInit zeroes IDA's counters
   double* y = N_VGetArrayPointer(im.y);
   double* yp = N_VGetArrayPointer(im.yp);
   std::copy(q.data(), q.data() + n_, y);
   std::copy(v.data(), v.data() + n_, y + n_);
   std::copy(v.data(), v.data() + n_, yp);
   std::copy(a.data(), a.data() + n_, yp + n_);
-  check(IDAReInit(im.ida, t, im.y, im.yp), subsystem_, t, "IDAReInit");
+  if (im.use_ark) {
+    const int flag = ARKStepReset(im.ark, t, im.y);
+    if (flag < 0) throw SolverError(subsystem_, t, flag, std::string("ARKStepReset: ") + ARKStepGetReturnFlagName(flag));
+  } else {
+    check(IDAReInit(im.ida, t, im.y, im.yp), subsystem_, t, "IDAReInit");
+  }
   t_ = t;
   ++reinits_;
 }
@@ -312,12 +472,30 @@ void StructuralIntegrator::advanceTo(double tout) {
   Impl& im = *impl_;
   if (reinits_ == 0) throw std::logic_error("StructuralIntegrator::advanceTo before reinit");
   if (tout <= t_) return;
-  check(IDASetStopTime(im.ida, tout), subsystem_, t_, "IDASetStopTime");
   // Step budget of this call: 20 times what the maximum step needs, plus room for a few
   // discontinuities. Far more steps mean the solution has blown up, not a hard problem.
-  const double budget = 2000.0 + 20.0 * (tout - t_) / settings_.max_step;
-  check(IDASetMaxNumSteps(im.ida, static_cast<long>(std::min(budget, 1e9))), subsystem_, t_, "IDASetMaxNumSteps");
+  const double budget = std::min(2000.0 + 20.0 * (tout - t_) / settings_.max_step, 1e9);
   double tret = t_;
+  if (im.use_ark) {
+    ARKStepSetStopTime(im.ark, tout);
+    ARKStepSetMaxNumSteps(im.ark, static_cast<long>(budget));
+    const int flag = ARKStepEvolve(im.ark, tout, im.y, &tret, ARK_NORMAL);
+    if (flag < 0) {
+      t_ = tret;
+      throw SolverError(subsystem_, tret, flag,
+                        std::string(ARKStepGetReturnFlagName(flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
+    }
+    // The acceleration is not an ARKODE unknown: evaluate it from the equation of motion.
+    double* yp = N_VGetArrayPointer(im.yp);
+    arkRhs(tout, im.y, im.yp, &im);
+    if (!klu_l_solve(im.mass_symbolic, im.mass_numeric, n_, 1, yp + n_, &im.common)) {
+      throw SolverError(subsystem_, tout, -1, "mass-matrix solve failed");
+    }
+    t_ = tout;
+    return;
+  }
+  check(IDASetStopTime(im.ida, tout), subsystem_, t_, "IDASetStopTime");
+  check(IDASetMaxNumSteps(im.ida, static_cast<long>(budget)), subsystem_, t_, "IDASetMaxNumSteps");
   const int flag = IDASolve(im.ida, tout, &tret, im.y, im.yp, IDA_NORMAL);
   if (flag < 0) {
     t_ = tret;
@@ -340,6 +518,7 @@ Eigen::Map<const Vector> StructuralIntegrator::acceleration() const {
 IntegratorStatistics StructuralIntegrator::statistics() const {
   IntegratorStatistics s = carried_;
   s += segmentStatistics();
+  s.linear_solver_setups = impl_->factorisations;
   s.reinitialisations = reinits_;
   return s;
 }
@@ -348,11 +527,21 @@ IntegratorStatistics StructuralIntegrator::segmentStatistics() const {
   IntegratorStatistics s;
   if (reinits_ == 0) return s;
   long v = 0;
+  if (impl_->use_ark) {
+    void* ark = impl_->ark;
+    long fe = 0, fi = 0;
+    ARKStepGetNumSteps(ark, &v), s.steps += v;
+    ARKStepGetNumRhsEvals(ark, &fe, &fi), s.residual_evaluations += fi;
+    ARKStepGetNumJacEvals(ark, &v), s.jacobian_evaluations += v;
+    ARKStepGetNumNonlinSolvIters(ark, &v), s.nonlinear_iterations += v;
+    ARKStepGetNumNonlinSolvConvFails(ark, &v), s.convergence_failures += v;
+    s.linear_solver_setups = impl_->factorisations;
+    return s;
+  }
   void* ida = impl_->ida;
   IDAGetNumSteps(ida, &v), s.steps += v;
   IDAGetNumResEvals(ida, &v), s.residual_evaluations += v;
   IDAGetNumJacEvals(ida, &v), s.jacobian_evaluations += v;
-  IDAGetNumLinSolvSetups(ida, &v), s.linear_solver_setups += v;
   IDAGetNumNonlinSolvIters(ida, &v), s.nonlinear_iterations += v;
   IDAGetNumErrTestFails(ida, &v), s.error_test_failures += v;
   IDAGetNumNonlinSolvConvFails(ida, &v), s.convergence_failures += v;

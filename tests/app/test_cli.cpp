@@ -136,6 +136,16 @@ TEST(Cli, RestartAfterSigtermAndKill9IsBitwiseIdentical) {
   expectIdenticalResults(ref / "results.h5", killed / "results.h5");
 }
 
+TEST(Cli, FixedStepSdirkRestartIsBitwiseIdentical) {
+  const std::string sdirk = " --set bridge.integrator.method=sdirk";
+  const fs::path ref = scratch("sdirk_ref"), killed = scratch("sdirk_kill");
+  ASSERT_EQ(runHstsim("run " + kShort + sdirk + " -q -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + kShort + sdirk + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=333").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+}
+
 TEST(Cli, ResultsDoNotDependOnTheThreadCount) {
   const fs::path one = scratch("threads_1"), two = scratch("threads_2");
   ASSERT_EQ(runHstsim("run " + kShort + " -q --threads 1 --set simulation.order=jacobi -o '" + one.string() + "'").code, 0);

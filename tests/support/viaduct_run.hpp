@@ -53,7 +53,7 @@ inline MidspanHistory runMovingLoads(const bridge::ViaductConfig& bc, const movi
     h.w.push_back(deck.displacement()(deck.model().midspanDof(0, 2)));
   }
   const IntegratorStatistics st = deck.statistics();
-  std::printf("[stats] %ld macro steps, %ld IDA steps, %ld residuals, %ld Jacobians, %ld KLU setups\n", steps, st.steps,
+  std::printf("[stats] %ld macro steps, %ld integrator steps, %ld residuals, %ld Jacobians, %ld KLU factorisations\n", steps, st.steps,
               st.residual_evaluations, st.jacobian_evaluations, st.linear_solver_setups);
   return h;
 }

@@ -86,28 +86,36 @@ TEST(ViaductValidation, FirstVerticalFrequencyMatchesClosedForm) {
   EXPECT_NEAR(f, kF1, 0.005 * kF1);
 }
 
-class FrybaAmplification : public ::testing::TestWithParam<double> {};
+// Both integration methods against the series: IDA (adaptive BDF) and ARKODE's fixed-step
+// SDIRK2 with the step equal to the macro step.
+class FrybaAmplification : public ::testing::TestWithParam<std::tuple<IntegrationMethod, double>> {};
 
 TEST_P(FrybaAmplification, MidspanAmplificationMatchesSeries) {
-  const double alpha = GetParam();
+  const auto [method, alpha] = GetParam();
   const double v = 2 * kF1 * kL * alpha;
   const double P = 1e5, w0 = P * kL * kL * kL / (48 * kEI);
   const double T = kL / v, duration = T + 1.5 / kF1;  // passage plus 1.5 free periods
   const double H = std::min(T, 1.0 / kF1) / 400;
-  const test::MidspanHistory h = test::runMovingLoads(test::pinnedSpan(kL, 16), loads(v, {0.0}, P), duration, H);
+  bridge::ViaductConfig c = test::pinnedSpan(kL, 16);
+  c.integrator.method = method;
+  c.integrator.max_step = H;
+  const test::MidspanHistory h = test::runMovingLoads(c, loads(v, {0.0}, P), duration, H);
   double fe = 0, ref = 0;
   for (std::size_t k = 0; k < h.t.size(); ++k) {
     fe = std::max(fe, -h.w[k]);
     ref = std::max(ref, frybaMidspan(h.t[k], v, P, {0.0}));  // series: downward positive
   }
-  std::printf("[figure] alpha = %.1f: DAF FE = %.5f, Fryba series = %.5f, rel. diff = %.2e\n", alpha, fe / w0,
-              ref / w0, fe / ref - 1);
-  // Sources of difference: FE discretisation (16 elements, ~1e-5 on the dominant mode), IDA
-  // with rtol 1e-8, and sampling the maximum every H = min(T, 1/f1)/400 (≤ 3e-5 relative on
-  // a sine peak). 1 % is the acceptance bound.
+  std::printf("[figure] %s alpha = %.1f: DAF FE = %.5f, Fryba series = %.5f, rel. diff = %.2e\n",
+              method == IntegrationMethod::kBdf ? "bdf" : "sdirk", alpha, fe / w0, ref / w0, fe / ref - 1);
+  // Sources of difference: FE discretisation (16 elements, ~1e-5 on the dominant mode), time
+  // integration (IDA with rtol 1e-8; SDIRK2 with ω₁h ≤ 2π/400, phase error O((ω₁h)²) ≈ 1e-4),
+  // and sampling the maximum every H (≤ 3e-5 relative on a sine peak). 1 % is the issue's
+  // acceptance bound.
   EXPECT_NEAR(fe, ref, 0.01 * ref);
 }
-INSTANTIATE_TEST_SUITE_P(SpeedParameters, FrybaAmplification, ::testing::Values(0.1, 0.3, 0.5, 1.0, 1.5));
+INSTANTIATE_TEST_SUITE_P(SpeedParameters, FrybaAmplification,
+                         ::testing::Combine(::testing::Values(IntegrationMethod::kBdf, IntegrationMethod::kSdirk),
+                                            ::testing::Values(0.1, 0.3, 0.5, 1.0, 1.5)));
 
 TEST(ViaductValidation, CreepingLoadGivesStaticDeflection) {
   // α = 0.01 with 5 % damping: the dynamic increment is O(α²) = 1e-4 and the entry transient

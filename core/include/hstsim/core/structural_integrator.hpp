@@ -20,11 +20,17 @@
 
 namespace hstsim {
 
+// bdf: IDA, variable order and step with error control (accuracy-critical and validation
+// runs). sdirk: ARKODE ARKStep, fixed-step L-stable SDIRK of order 2 (the effective-stiffness
+// approach of structural dynamics: for a linear model the matrix is factorised once).
+enum class IntegrationMethod { kBdf, kSdirk };
+
 struct IntegratorSettings {
+  IntegrationMethod method = IntegrationMethod::kBdf;
   double rtol = 1e-6;               // relative tolerance, -
   double atol_displacement = 1e-9;  // absolute tolerance on q, m (or rad)
   double atol_velocity = 1e-6;      // absolute tolerance on q', m/s
-  double max_step = 1e-3;           // s
+  double max_step = 1e-3;           // s; the fixed step for sdirk
   int max_order = 5;                // BDF order limit 1..5
   double refactor_cj_change = 0.9;  // relative change of IDA's cj that triggers a refactorisation
 
@@ -111,10 +117,12 @@ class StructuralIntegrator {
 template <class V>
 void IntegratorSettings::visit(V& v) {
   namespace s = schema;
+  v.choice("method", method, {{"bdf", IntegrationMethod::kBdf}, {"sdirk", IntegrationMethod::kSdirk}},
+           {"-", "bdf: SUNDIALS IDA, adaptive BDF with error control; sdirk: SUNDIALS ARKODE, fixed-step L-stable SDIRK2"});
   v.optional("rtol", rtol, {"-", "IDA relative tolerance"}, s::Range{0.0, 1e-2, true, false});
   v.optional("atol_displacement", atol_displacement, {"m", "IDA absolute tolerance on displacements"}, s::positive());
   v.optional("atol_velocity", atol_velocity, {"m/s", "IDA absolute tolerance on velocities"}, s::positive());
-  v.optional("max_step", max_step, {"s", "Largest integration step"}, s::positive());
+  v.optional("max_step", max_step, {"s", "Largest integration step (bdf) or the fixed step (sdirk)"}, s::positive());
   v.optional("max_order", max_order, {"-", "Largest BDF order"}, s::between(1, 5));
   v.optional("refactor_cj_change", refactor_cj_change,
              {"-", "Relative change of IDA's coefficient cj beyond which the effective stiffness is refactorised"},

@@ -1,0 +1,179 @@
+#include "serial_vector_ops.hpp"
+
+#include <cmath>
+
+namespace hstsim::detail {
+
+namespace {
+
+inline double* data(N_Vector v) { return NV_DATA_S(v); }
+inline sunindextype length(N_Vector v) { return NV_LENGTH_S(v); }
+
+void linearSum(double a, N_Vector x, double b, N_Vector y, N_Vector z) {
+  const double *xd = data(x), *yd = data(y);
+  double* zd = data(z);
+  const sunindextype n = length(x);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+}
+void constant(double c, N_Vector z) {
+  double* zd = data(z);
+  const sunindextype n = length(z);
+  for (sunindextype i = 0; i < n; ++i) zd[i] = c;
+}
+void prod(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = data(x), *yd = data(y);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = xd[i] * yd[i];
+}
+void div(N_Vector x, N_Vector y, N_Vector z) {
+  const double *xd = data(x), *yd = data(y);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = xd[i] / yd[i];
+}
+void scale(double c, N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = c * xd[i];
+}
+void absolute(N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = std::fabs(xd[i]);
+}
+void inv(N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = 1.0 / xd[i];
+}
+void addConst(N_Vector x, double b, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = xd[i] + b;
+}
+double dotProd(N_Vector x, N_Vector y) {
+  const double *xd = data(x), *yd = data(y);
+  double s = 0;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) s += xd[i] * yd[i];
+  return s;
+}
+double maxNorm(N_Vector x) {
+  const double* xd = data(x);
+  double m = 0;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) m = std::fmax(m, std::fabs(xd[i]));
+  return m;
+}
+double wSqrSum(N_Vector x, N_Vector w) {
+  const double *xd = data(x), *wd = data(w);
+  double s = 0;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) {
+    const double p = xd[i] * wd[i];
+    s += p * p;
+  }
+  return s;
+}
+double wSqrSumMask(N_Vector x, N_Vector w, N_Vector id) {
+  const double *xd = data(x), *wd = data(w), *idd = data(id);
+  double s = 0;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) {
+    if (idd[i] > 0.0) {
+      const double p = xd[i] * wd[i];
+      s += p * p;
+    }
+  }
+  return s;
+}
+double wrmsNorm(N_Vector x, N_Vector w) { return std::sqrt(wSqrSum(x, w) / static_cast<double>(length(x))); }
+double wrmsNormMask(N_Vector x, N_Vector w, N_Vector id) {
+  return std::sqrt(wSqrSumMask(x, w, id) / static_cast<double>(length(x)));
+}
+double minimum(N_Vector x) {
+  const double* xd = data(x);
+  double m = xd[0];
+  for (sunindextype i = 1, n = length(x); i < n; ++i) m = std::fmin(m, xd[i]);
+  return m;
+}
+double wl2Norm(N_Vector x, N_Vector w) { return std::sqrt(wSqrSum(x, w)); }
+double l1Norm(N_Vector x) {
+  const double* xd = data(x);
+  double s = 0;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) s += std::fabs(xd[i]);
+  return s;
+}
+void compare(double c, N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  for (sunindextype i = 0, n = length(x); i < n; ++i) zd[i] = std::fabs(xd[i]) >= c ? 1.0 : 0.0;
+}
+sunbooleantype invTest(N_Vector x, N_Vector z) {
+  const double* xd = data(x);
+  double* zd = data(z);
+  bool ok = true;
+  for (sunindextype i = 0, n = length(x); i < n; ++i) {
+    if (xd[i] == 0.0) {
+      ok = false;
+    } else {
+      zd[i] = 1.0 / xd[i];
+    }
+  }
+  return ok ? SUNTRUE : SUNFALSE;
+}
+int linearCombination(int nv, double* c, N_Vector* X, N_Vector z) {
+  double* zd = data(z);
+  const sunindextype n = length(z);
+  // Each entry reads every X[k][i] before z[i] is written, so z may be one of the X.
+  for (sunindextype i = 0; i < n; ++i) {
+    double s = c[0] * data(X[0])[i];
+    for (int k = 1; k < nv; ++k) s += c[k] * data(X[k])[i];
+    zd[i] = s;
+  }
+  return 0;
+}
+int scaleAddMulti(int nv, double* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+  const double* xd = data(x);
+  const sunindextype n = length(x);
+  for (int k = 0; k < nv; ++k) {
+    const double* yd = data(Y[k]);
+    double* zd = data(Z[k]);
+    for (sunindextype i = 0; i < n; ++i) zd[i] = a[k] * xd[i] + yd[i];
+  }
+  return 0;
+}
+int dotProdMulti(int nv, N_Vector x, N_Vector* Y, double* d) {
+  for (int k = 0; k < nv; ++k) d[k] = dotProd(x, Y[k]);
+  return 0;
+}
+
+}  // namespace
+
+void installFastSerialOps(N_Vector v) {
+  N_Vector_Ops o = v->ops;
+  o->nvlinearsum = linearSum;
+  o->nvconst = constant;
+  o->nvprod = prod;
+  o->nvdiv = div;
+  o->nvscale = scale;
+  o->nvabs = absolute;
+  o->nvinv = inv;
+  o->nvaddconst = addConst;
+  o->nvdotprod = dotProd;
+  o->nvmaxnorm = maxNorm;
+  o->nvwrmsnorm = wrmsNorm;
+  o->nvwrmsnormmask = wrmsNormMask;
+  o->nvmin = minimum;
+  o->nvwl2norm = wl2Norm;
+  o->nvl1norm = l1Norm;
+  o->nvcompare = compare;
+  o->nvinvtest = invTest;
+  o->nvlinearcombination = linearCombination;
+  o->nvscaleaddmulti = scaleAddMulti;
+  o->nvdotprodmulti = dotProdMulti;
+  o->nvdotprodlocal = dotProd;
+  o->nvmaxnormlocal = maxNorm;
+  o->nvminlocal = minimum;
+  o->nvl1normlocal = l1Norm;
+  o->nvinvtestlocal = invTest;
+  o->nvwsqrsumlocal = wSqrSum;
+  o->nvwsqrsummasklocal = wSqrSumMask;
+}
+
+}  // namespace hstsim::detail
