@@ -119,6 +119,8 @@ struct CaseConfig {
     v.check(multiple(checkpoint.segment, H), "checkpoint", "checkpoint.segment must be a multiple of simulation.macro_step");
     v.check(multiple(checkpoint.interval, checkpoint.segment), "checkpoint", "checkpoint.interval must be a multiple of checkpoint.segment");
     v.check(multiple(simulation.duration, H), "simulation", "simulation.duration must be a multiple of simulation.macro_step");
+    v.check(bridge.integrator.method != IntegrationMethod::kSdirk || multiple(H, bridge.integrator.max_step), "bridge",
+            "with bridge.integrator.method sdirk, simulation.macro_step must be a multiple of bridge.integrator.max_step (the fixed step)");
     v.check(multiple(checkpoint.segment, couplings.axle_loads.interval * H), "couplings",
             "checkpoint.segment must be a multiple of couplings.axle_loads.interval macro steps");
   }

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   app::RunOptions run_opts;
   std::string restart_cp;
   auto* run = cli.add_subcommand("run", "Run a case");
-  run->add_option("case", run_opts.case_file, "Case file (YAML)")->required();
+  run->add_option("case", run_opts.case_file, "Case file (YAML); not needed with --restart");
   run->add_option("-o,--output", run_opts.output_dir, "Output folder (default results/<case name>)");
   run->add_option("--threads", run_opts.threads, "OpenMP threads (default: the case's simulation.threads)")->check(CLI::Range(1, 1024));
   run->add_option("--set", run_opts.overrides, "Override a case value: key.path=value (repeatable)");
@@ -90,7 +90,11 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       run_opts.progress = !quiet;
-      if (!restart_cp.empty()) run_opts.restart_checkpoint = restart_cp;
+      if (!restart_cp.empty()) {
+        run_opts.restart_checkpoint = restart_cp;
+      } else if (run_opts.case_file.empty()) {
+        throw InputError("run: give a case file (or --restart CHECKPOINT)");
+      }
       return app::run(run_opts);
     }
     if (*validate) {

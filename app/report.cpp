@@ -57,6 +57,10 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
               {"output_rows", t.rows()},
               {"wall_time_s", wall},
               {"macro_steps", num("macro_steps")},
+              {"integrator_steps", num("integrator_steps")},
+              {"integration_time_s", num("integration_time_s")},
+              {"output_time_s", num("output_time_s")},
+              {"peak_memory_mib", num("peak_memory_mib")},
               {"real_time_factor", wall > 0 ? simulated / wall : 0.0}};
 
   const auto series = r.seriesPaths();

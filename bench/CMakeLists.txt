@@ -1,1 +1,1 @@
-
+# Benchmarks are scripts (bench/*.sh); nothing to build here.

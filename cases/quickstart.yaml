@@ -16,7 +16,7 @@ output:
 
 checkpoint:
   segment: 0.1           # s
-  interval: 1.0          # s
+  interval: 2.0          # s (each checkpoint costs ~40 ms here, mostly fsync)
   keep: 3
 
 bridge:

@@ -19,3 +19,7 @@ foreach(dir ${HSTSIM_TEST_SUBDIRS})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The include directions written in docs/architecture.md.
+add_test(NAME include_directions COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-includes.sh)
+set_tests_properties(include_directions PROPERTIES LABELS unit)

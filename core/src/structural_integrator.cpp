@@ -384,8 +384,8 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   im.ls->ops->solve = schurSolve;
 
   if (im.use_ark) {
-    // Fixed-step L-stable SDIRK (2 stages, order 2): no error control, so load
-    // discontinuities cost nothing extra, and a constant matrix is factorised once.
+    // Fixed-step L-stable DIRK: no error control, so load discontinuities cost nothing
+    // extra, and a constant matrix is factorised once.
     SparseMatrix mc = M;  // KLU takes non-const arrays
     im.mass_symbolic = klu_l_analyze(n_, mc.outerIndexPtr(), mc.innerIndexPtr(), &im.common);
     im.mass_numeric = im.mass_symbolic ? klu_l_factor(mc.outerIndexPtr(), mc.innerIndexPtr(), mc.valuePtr(), im.mass_symbolic, &im.common) : nullptr;
@@ -397,7 +397,10 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
     };
     ack(ARKStepSetUserData(im.ark, &im), "ARKStepSetUserData");
     ack(ARKStepSVtolerances(im.ark, settings_.rtol, im.atol), "ARKStepSVtolerances");
-    ack(ARKStepSetTableNum(im.ark, ARKODE_SDIRK_2_1_2, ARKODE_ERK_NONE), "ARKStepSetTableNum");
+    const ARKODE_DIRKTableID table = settings_.table == DirkTable::kSdirk2  ? ARKODE_SDIRK_2_1_2
+                                     : settings_.table == DirkTable::kTrBdf2 ? ARKODE_TRBDF2_3_3_2
+                                                                             : ARKODE_ESDIRK324L2SA_4_2_3;
+    ack(ARKStepSetTableNum(im.ark, table, ARKODE_ERK_NONE), "ARKStepSetTableNum");
     ack(ARKStepSetFixedStep(im.ark, settings_.max_step), "ARKStepSetFixedStep");
     ack(ARKStepSetLinearSolver(im.ark, im.ls, nullptr), "ARKStepSetLinearSolver");
     im.mass_ls = SUNLinSolNewEmpty(im.ctx);

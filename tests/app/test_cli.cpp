@@ -189,3 +189,24 @@ TEST(Cli, InfoNamesEveryDependency) {
   for (const char* dep : {"SUNDIALS", "KLU", "HDF5", "Eigen", "yaml-cpp", "OpenMP"})
     EXPECT_NE(r.out.find(dep), std::string::npos) << dep;
 }
+
+TEST(Cli, CaseFormatDocumentationListsEveryKey) {
+  // docs/case-format.md carries the table `hstsim schema` prints; refresh it with
+  // scripts/update-case-format.sh when the schema changes.
+  const Result r = runHstsim("schema");
+  ASSERT_EQ(r.code, 0);
+  const std::string doc = slurp(fs::path(HSTSIM_SOURCE_DIR) / "docs" / "case-format.md");
+  const std::string b = "<!-- BEGIN GENERATED KEYS -->\n", e = "<!-- END GENERATED KEYS -->";
+  const auto i = doc.find(b), j = doc.find(e);
+  ASSERT_NE(i, std::string::npos);
+  ASSERT_NE(j, std::string::npos);
+  EXPECT_EQ(doc.substr(i + b.size(), j - i - b.size()), r.out) << "run scripts/update-case-format.sh";
+}
+
+TEST(Cli, ShippedCasesAreValid) {
+  for (const auto& e : fs::directory_iterator(fs::path(HSTSIM_SOURCE_DIR) / "cases")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Result r = runHstsim("validate '" + e.path().string() + "'");
+    EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
+  }
+}

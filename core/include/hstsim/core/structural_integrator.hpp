@@ -24,9 +24,14 @@ namespace hstsim {
 // runs). sdirk: ARKODE ARKStep, fixed-step L-stable SDIRK of order 2 (the effective-stiffness
 // approach of structural dynamics: for a linear model the matrix is factorised once).
 enum class IntegrationMethod { kBdf, kSdirk };
+// Butcher tables for the fixed-step method, all L-stable with one diagonal coefficient (one
+// factorisation): SDIRK2 (2 stages, order 2), TR-BDF2 (3, order 2), ESDIRK3 (Kennedy–
+// Carpenter ESDIRK3(2)4L[2]SA, 4 stages, order 3).
+enum class DirkTable { kSdirk2, kTrBdf2, kEsdirk3 };
 
 struct IntegratorSettings {
   IntegrationMethod method = IntegrationMethod::kBdf;
+  DirkTable table = DirkTable::kEsdirk3;
   double rtol = 1e-6;               // relative tolerance, -
   double atol_displacement = 1e-9;  // absolute tolerance on q, m (or rad)
   double atol_velocity = 1e-6;      // absolute tolerance on q', m/s
@@ -119,6 +124,8 @@ void IntegratorSettings::visit(V& v) {
   namespace s = schema;
   v.choice("method", method, {{"bdf", IntegrationMethod::kBdf}, {"sdirk", IntegrationMethod::kSdirk}},
            {"-", "bdf: SUNDIALS IDA, adaptive BDF with error control; sdirk: SUNDIALS ARKODE, fixed-step L-stable SDIRK2"});
+  v.choice("table", table, {{"sdirk2", DirkTable::kSdirk2}, {"trbdf2", DirkTable::kTrBdf2}, {"esdirk3", DirkTable::kEsdirk3}},
+           {"-", "sdirk only: the L-stable DIRK table (sdirk2: order 2, 2 stages; trbdf2: order 2, 3 stages; esdirk3: order 3, 4 stages)"});
   v.optional("rtol", rtol, {"-", "IDA relative tolerance"}, s::Range{0.0, 1e-2, true, false});
   v.optional("atol_displacement", atol_displacement, {"m", "IDA absolute tolerance on displacements"}, s::positive());
   v.optional("atol_velocity", atol_velocity, {"m/s", "IDA absolute tolerance on velocities"}, s::positive());
