@@ -3,9 +3,9 @@
 # something is missing, so a machine that already has everything is not touched.
 set -euo pipefail
 PKGS=(cmake ninja-build g++ make pkg-config
-      libsundials-dev libsuitesparse-dev libhdf5-dev hdf5-tools libyaml-cpp-dev
-      libeigen3-dev libspectra-dev libgtest-dev libgmock-dev libcli11-dev libspdlog-dev
-      libfmt-dev nlohmann-json3-dev libbenchmark-dev python3)
+      libsundials-dev libsuitesparse-dev libhdf5-dev libyaml-cpp-dev
+      libeigen3-dev libspectra-dev libgtest-dev libgmock-dev libcli11-dev
+      nlohmann-json3-dev hdf5-tools python3)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -76,8 +76,16 @@ void ViaductModel::assemble() {
 
   // Supports j = 0..nspan: abutments at both ends (ground), piers in between.
   const bool beam_piers = c.piers.model == PierModel::kBeam;
+  const bool spring_piers = c.piers.model == PierModel::kSpring;
   std::vector<std::vector<std::size_t>> pier_nodes(nspan + 1);
   std::vector<long> support_node(nspan + 1, -1);  // -1: ground
+  for (std::size_t j = 1; j < nspan && spring_piers; ++j) {
+    // Translations only: the spring pier carries no rotational inertia or stiffness.
+    const std::size_t id = addNode(span_start_[j], 0.0);
+    nodes[id].fixed[3] = nodes[id].fixed[4] = nodes[id].fixed[5] = true;
+    pier_nodes[j].push_back(id);
+    support_node[j] = static_cast<long>(id);
+  }
   for (std::size_t j = 1; j < nspan && beam_piers; ++j) {
     const double px = span_start_[j];
     for (int k = 0; k <= c.piers.elements; ++k) {
@@ -153,6 +161,18 @@ void ViaductModel::assemble() {
         const std::vector<Index> d = elementDofs(a, b);
         K.addBlock(d, t.transpose() * kl * t);
         M.addBlock(d, t.transpose() * ml * t);
+      }
+    }
+  }
+
+  if (spring_piers) {
+    const PierSet& p = c.piers;
+    for (std::size_t j = 1; j < nspan; ++j) {
+      const Node& top = nodes[pier_nodes[j].front()];
+      const double k[3] = {p.spring_longitudinal_stiffness, p.spring_lateral_stiffness, p.spring_vertical_stiffness};
+      for (int d = 0; d < 3; ++d) {
+        K.add(top.dof[d], top.dof[d], k[d]);
+        M.add(top.dof[d], top.dof[d], p.top_mass);
       }
     }
   }

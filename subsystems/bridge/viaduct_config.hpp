@@ -56,7 +56,7 @@ struct BearingSet {
   }
 };
 
-enum class PierModel { kRigid, kBeam };
+enum class PierModel { kRigid, kBeam, kSpring };
 
 struct PierSet {
   PierModel model = PierModel::kBeam;
@@ -69,11 +69,19 @@ struct PierSet {
   double torsion_constant = 25.0;           // m⁴ [chosen]
   double mass_per_length = 3.0e4;           // kg/m [chosen: 2500 kg/m³ × 12 m²]
   int elements = 4;
+  // Spring piers: a lumped pier-top mass on translational springs to the ground. Defaults are
+  // the beam pier's cantilever stiffnesses (EA/h, 3EI/h³) and its first-mode equivalent mass
+  // 0.24·m·h [chosen].
+  double spring_vertical_stiffness = 3.9e10;       // N/m
+  double spring_lateral_stiffness = 3.9e9;         // N/m
+  double spring_longitudinal_stiffness = 8.8e8;    // N/m
+  double top_mass = 7.2e4;                         // kg
 
   template <class V>
   void visit(V& v) {
     namespace s = schema;
-    v.choice("model", model, {{"rigid", PierModel::kRigid}, {"beam", PierModel::kBeam}}, {"-", "rigid: bearings on fixed ground; beam: frame-element piers fixed at the base"});
+    v.choice("model", model, {{"rigid", PierModel::kRigid}, {"beam", PierModel::kBeam}, {"spring", PierModel::kSpring}},
+             {"-", "rigid: bearings on fixed ground; beam: frame-element piers fixed at the base; spring: a pier-top mass on springs"});
     v.optional("height", height, {"m", "Pier height, base to bearing"}, s::positive());
     v.optional("youngs_modulus", youngs_modulus, {"Pa", "Pier Young's modulus"}, s::positive());
     v.optional("shear_modulus", shear_modulus, {"Pa", "Pier shear modulus"}, s::positive());
@@ -83,6 +91,10 @@ struct PierSet {
     v.optional("torsion_constant", torsion_constant, {"m^4", "Torsion constant"}, s::positive());
     v.optional("mass_per_length", mass_per_length, {"kg/m", "Pier mass per height"}, s::positive());
     v.optional("elements", elements, {"-", "Frame elements per pier"}, s::between(1, 100));
+    v.optional("spring_vertical_stiffness", spring_vertical_stiffness, {"N/m", "Spring pier: vertical stiffness"}, s::positive());
+    v.optional("spring_lateral_stiffness", spring_lateral_stiffness, {"N/m", "Spring pier: lateral stiffness"}, s::positive());
+    v.optional("spring_longitudinal_stiffness", spring_longitudinal_stiffness, {"N/m", "Spring pier: longitudinal stiffness"}, s::positive());
+    v.optional("top_mass", top_mass, {"kg", "Spring pier: lumped mass at the pier top"}, s::positive());
   }
 };
 
