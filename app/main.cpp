@@ -15,6 +15,7 @@
 #include "hstsim/build_info.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/io/config_visitors.hpp"
+#include "subsystems/bridge/viaduct.hpp"
 
 using namespace hstsim;
 
@@ -75,6 +76,14 @@ int main(int argc, char** argv) {
   report->add_option("results", report_file, "results.h5 of a run (or its folder)")->required();
   report->add_flag("--json", report_json, "JSON output (keys in docs/report.md)");
 
+  std::string modes_case;
+  std::vector<std::string> modes_sets;
+  int modes_count = 10;
+  auto* modes = cli.add_subcommand("modes", "Lowest natural frequencies of the case's bridge model");
+  modes->add_option("case", modes_case, "Case file (YAML)")->required();
+  modes->add_option("-n,--count", modes_count, "Number of modes")->check(CLI::Range(1, 500));
+  modes->add_option("--set", modes_sets, "Override a case value: key.path=value (repeatable)");
+
   auto* info = cli.add_subcommand("info", "Versions of hstsim and its dependencies");
 
   std::string schema_out;
@@ -112,6 +121,18 @@ int main(int argc, char** argv) {
         std::cout << j.dump(2) << "\n";
       } else {
         std::cout << app::formatReport(j);
+      }
+      return 0;
+    }
+    if (*modes) {
+      const app::CaseConfig c = app::loadCase(modes_case, modes_sets);
+      const bridge::ViaductModel model(c.bridge);
+      const Modes m = model.modes(std::min<int>(modes_count, static_cast<int>(model.dofCount())));
+      std::printf("%d lowest modes of the bridge (%lld DOFs):\n  mode   frequency [Hz]   dominant motion\n",
+                  static_cast<int>(m.omega.size()), static_cast<long long>(model.dofCount()));
+      for (Index i = 0; i < m.omega.size(); ++i) {
+        std::printf("  %4lld   %14.4f   %s\n", static_cast<long long>(i + 1), m.frequencyHz()(i),
+                    model.dominantMotion(m.shapes.col(i)).c_str());
       }
       return 0;
     }

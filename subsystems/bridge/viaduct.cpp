@@ -126,6 +126,11 @@ void ViaductModel::assemble() {
   for (Node& n : nodes)
     for (int k = 0; k < 6; ++k) n.dof[k] = n.fixed[k] ? -1 : ndof++;
 
+  dof_kind_.assign(ndof, 0);
+  for (const Node& n : nodes)
+    for (int k = 0; k < 6; ++k)
+      if (n.dof[k] >= 0) dof_kind_[n.dof[k]] = k;
+
   TripletAssembler K(ndof), M(ndof), Cb(ndof);
   // Girder elements: local axes = global axes (x along the line, z up).
   FrameSection g{c.girder.youngs_modulus, c.girder.shear_modulus, c.girder.area, c.girder.vertical_inertia,
@@ -271,6 +276,14 @@ double ViaductModel::bearingVerticalForce(std::size_t i, VectorCRef q, VectorCRe
 }
 
 Modes ViaductModel::modes(int count) const { return lowestModes(K_, M_, count); }
+
+std::string ViaductModel::dominantMotion(VectorCRef shape) const {
+  const Vector energy = shape.cwiseProduct(M_ * shape);
+  double share[6] = {0, 0, 0, 0, 0, 0};
+  for (Index i = 0; i < energy.size(); ++i) share[dof_kind_[i]] += energy(i);
+  static const char* names[6] = {"longitudinal", "lateral", "vertical", "torsion", "rotation", "rotation"};
+  return names[std::max_element(share, share + 6) - share];
+}
 
 // ---------------------------------------------------------------------------------------
 

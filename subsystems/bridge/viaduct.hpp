@@ -70,6 +70,9 @@ class ViaductModel final : public SecondOrderSystem {
   double bearingVerticalForce(std::size_t b, VectorCRef q, VectorCRef v) const;
 
   Modes modes(int count) const;
+  // "vertical", "lateral", "torsion", "longitudinal", "rotation": the DOF kind with the
+  // largest share of the mode's kinetic energy (φᵢ (Mφ)ᵢ summed per kind).
+  std::string dominantMotion(VectorCRef shape) const;
 
  private:
   struct DeckElement {
@@ -92,6 +95,7 @@ class ViaductModel final : public SecondOrderSystem {
   std::vector<std::vector<Index>> midspan_dofs_;
   SparseMatrix M_, C_, K_;
   std::vector<DeckLoad> loads_;
+  std::vector<int> dof_kind_;  // node-local DOF index 0..5 of every global DOF
 };
 
 class Viaduct final : public Component {

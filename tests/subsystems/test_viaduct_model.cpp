@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 
 #include "subsystems/bridge/viaduct.hpp"
 
@@ -120,16 +122,27 @@ TEST(ViaductModel, LoadVectorIsStaticallyEquivalentAnywhereOnTheDeck) {
   EXPECT_EQ(off.norm(), 0.0) << "a load off the deck does nothing";
 }
 
-TEST(ViaductModel, BearingsLowerTheFirstFrequencyBelowThePinnedValue) {
+TEST(ViaductModel, BearingsLowerTheFirstFrequencyWithinDunkerleysBound) {
   ViaductConfig pinned = base({32});
   pinned.bearings.rigid = true;
   pinned.piers.model = PierModel::kRigid;
   ViaductConfig elastic = pinned;
   elastic.bearings.rigid = false;
-  const double fp = ViaductModel(pinned).modes(1).frequencyHz()(0);
-  const double fe = ViaductModel(elastic).modes(1).frequencyHz()(0);
-  // Rayleigh quotient: adding flexibility in series can only lower the frequency; the
-  // bearings (1.2e10 N/m per end against 48EI/L³ = 6.4e8 N/m) lower it by a few per cent.
+  auto firstVertical = [](const ViaductModel& m) {
+    const Modes modes = m.modes(6);
+    for (Index i = 0; i < modes.omega.size(); ++i)
+      if (m.dominantMotion(modes.shapes.col(i)) == "vertical") return modes.frequencyHz()(i);
+    return 0.0;
+  };
+  const double fp = firstVertical(ViaductModel(pinned));
+  const double fe = firstVertical(ViaductModel(elastic));
+  // Flexibility in series lowers the frequency (Rayleigh quotient), but not below
+  // Dunkerley's lower bound 1/f² ≤ 1/f_beam² + 1/f_bearings², with f_bearings the bounce
+  // of the rigid girder on its four bearings.
+  const double fb = std::sqrt(4 * elastic.bearings.vertical_stiffness / (32.0 * elastic.girder.mass_per_length)) /
+                    (2 * std::numbers::pi);
+  const double dunkerley = 1.0 / std::sqrt(1.0 / (fp * fp) + 1.0 / (fb * fb));
+  std::printf("[figure] f1 pinned %.4f Hz, on bearings %.4f Hz, Dunkerley bound %.4f Hz\n", fp, fe, dunkerley);
   EXPECT_LT(fe, fp);
-  EXPECT_GT(fe, 0.9 * fp);
+  EXPECT_GE(fe, dunkerley);
 }
