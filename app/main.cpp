@@ -28,7 +28,7 @@ void printInfo() {
   H5get_libversion(&maj, &min, &rel);
   std::printf("hstsim %s (git %s, %s build, %s%s)\n", build::kVersion, build::kGitRevision, build::kBuildType,
               build::kCompiler, build::kSanitized ? ", ASan+UBSan" : "");
-  std::printf("  SUNDIALS     %s (IDA, KLU sparse direct solver, 64-bit indices)\n", sundials);
+  std::printf("  SUNDIALS     %s (IDA, ARKODE; KLU sparse direct solver, 64-bit indices)\n", sundials);
   std::printf("  SuiteSparse  KLU %d.%d.%d\n", KLU_MAIN_VERSION, KLU_SUB_VERSION, KLU_SUBSUB_VERSION);
   std::printf("  HDF5         %u.%u.%u (serial)\n", maj, min, rel);
   std::printf("  Eigen        %s\n", build::kEigenVersion);

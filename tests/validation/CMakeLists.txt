@@ -3,3 +3,9 @@ hstsim_add_gtest(test_viaduct_validation
   LIBS hstsim_coupling
   LABELS validation)
 target_include_directories(test_viaduct_validation PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+hstsim_add_gtest(test_quickstart_integrators
+  SOURCES test_quickstart_integrators.cpp
+  LIBS hstsim_app
+  LABELS validation)
+target_include_directories(test_quickstart_integrators PRIVATE ${PROJECT_SOURCE_DIR}/tests)
