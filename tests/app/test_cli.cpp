@@ -210,3 +210,17 @@ TEST(Cli, ShippedCasesAreValid) {
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
   }
 }
+
+TEST(Cli, RestartFromAnEarlierCheckpointRecomputesTheSameResults) {
+  // A finished run continued from its first checkpoint: the results are truncated to that
+  // checkpoint's rows and recomputed, bit for bit.
+  const fs::path ref = scratch("earlier_ref"), again = scratch("earlier_again");
+  ASSERT_EQ(runHstsim("run " + kShort + " -q -o '" + ref.string() + "'").code, 0);
+  ASSERT_EQ(runHstsim("run " + kShort + " -q -o '" + again.string() + "'").code, 0);
+  const auto cps = hstsim::io::CheckpointStore(again / "checkpoints", 100).list();
+  ASSERT_FALSE(cps.empty());
+  const Result r = runHstsim("run -q --restart '" + cps.front().string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expectIdenticalResults(ref / "results.h5", again / "results.h5");
+  EXPECT_EQ(runHstsim("run -q").code, 1) << "run without a case or --restart is bad input";
+}
