@@ -1,6 +1,8 @@
 #include "hstsim/core/structural_integrator.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <memory>
 #include <stdexcept>
 
 #include <arkode/arkode_arkstep.h>
@@ -17,6 +19,12 @@
 static_assert(sizeof(sunindextype) == sizeof(hstsim::Index), "hstsim::Index must match sunindextype");
 
 namespace hstsim {
+
+// SUNDIALS' *GetReturnFlagName functions return a malloc'ed string that the caller must free.
+static std::string sundialsFlagName(char* (*name_of)(long int), long int flag) {
+  const std::unique_ptr<char, decltype(&std::free)> name(name_of(flag), &std::free);
+  return name ? std::string(name.get()) : "flag " + std::to_string(flag);
+}
 
 IntegratorStatistics& IntegratorStatistics::operator+=(const IntegratorStatistics& o) {
   steps += o.steps;
@@ -284,7 +292,7 @@ void idaErrorHandler(int, const char*, const char* function, char* msg, void* us
 
 void check(int flag, const std::string& subsystem, double t, const char* call) {
   if (flag < 0) {
-    throw SolverError(subsystem, t, flag, std::string(call) + " failed: " + IDAGetReturnFlagName(flag));
+    throw SolverError(subsystem, t, flag, std::string(call) + " failed: " + sundialsFlagName(IDAGetReturnFlagName, flag));
   }
 }
 
@@ -393,7 +401,7 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
     im.ark = ARKStepCreate(nullptr, arkRhs, 0.0, im.y, im.ctx);
     if (!im.ark) throw std::runtime_error("ARKStepCreate failed");
     auto ack = [&](int flag, const char* call) {
-      if (flag < 0) throw SolverError(subsystem_, 0.0, flag, std::string(call) + " failed: " + ARKStepGetReturnFlagName(flag));
+      if (flag < 0) throw SolverError(subsystem_, 0.0, flag, std::string(call) + " failed: " + sundialsFlagName(ARKStepGetReturnFlagName, flag));
     };
     ack(ARKStepSetUserData(im.ark, &im), "ARKStepSetUserData");
     ack(ARKStepSVtolerances(im.ark, settings_.rtol, im.atol), "ARKStepSVtolerances");
@@ -463,7 +471,7 @@ void StructuralIntegrator::reinit(double t, const Vector& q, const Vector& v, co
   std::copy(a.data(), a.data() + n_, yp + n_);
   if (im.use_ark) {
     const int flag = ARKStepReset(im.ark, t, im.y);
-    if (flag < 0) throw SolverError(subsystem_, t, flag, std::string("ARKStepReset: ") + ARKStepGetReturnFlagName(flag));
+    if (flag < 0) throw SolverError(subsystem_, t, flag, std::string("ARKStepReset: ") + sundialsFlagName(ARKStepGetReturnFlagName, flag));
   } else {
     check(IDAReInit(im.ida, t, im.y, im.yp), subsystem_, t, "IDAReInit");
   }
@@ -486,7 +494,7 @@ void StructuralIntegrator::advanceTo(double tout) {
     if (flag < 0) {
       t_ = tret;
       throw SolverError(subsystem_, tret, flag,
-                        std::string(ARKStepGetReturnFlagName(flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
+                        std::string(sundialsFlagName(ARKStepGetReturnFlagName, flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
     }
     // The acceleration is not an ARKODE unknown: evaluate it from the equation of motion.
     double* yp = N_VGetArrayPointer(im.yp);
@@ -503,7 +511,7 @@ void StructuralIntegrator::advanceTo(double tout) {
   if (flag < 0) {
     t_ = tret;
     throw SolverError(subsystem_, tret, flag,
-                      std::string(IDAGetReturnFlagName(flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
+                      std::string(sundialsFlagName(IDAGetReturnFlagName, flag)) + (im.last_error.empty() ? "" : " — " + im.last_error));
   }
   t_ = tout;
 }
