@@ -68,6 +68,9 @@ struct StructuralIntegrator::Impl {
   double cj = 0;
   // S = K + Kt + cj (C + Ct) + cj² M on the union pattern; *_pos map each term's entries.
   SparseMatrix S;
+  // Row-major copies for the products of every residual: [K C] acting on y = [q; v] in one
+  // pass, and M. A row-major product is a gather per row: no scattered writes.
+  Eigen::SparseMatrix<double, Eigen::RowMajor, Index> kc_rows, m_rows;
   std::vector<Index> k_pos, c_pos, m_pos, kt_pos;
   mutable SparseMatrix kt, ct;
   klu_l_common common{};
@@ -112,9 +115,8 @@ int idaResidual(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* user
   const SecondOrderSystem& s = *im.system;
   im.f.setZero();
   s.appliedLoad(t, q, v, im.f);
-  r2.noalias() = s.mass() * vd;
-  r2.noalias() += s.damping() * v;
-  r2.noalias() += s.stiffness() * q;
+  r2.noalias() = im.m_rows * vd;
+  r2.noalias() += im.kc_rows * Eigen::Map<const Vector>(y, 2 * n);
   r2 -= im.f;
   if (s.hasInternalForce()) {
     im.g.setZero();
@@ -248,8 +250,7 @@ int arkRhs(sunrealtype t, N_Vector yy, N_Vector ydot, void* user) {
   im.f.setZero();
   s.appliedLoad(t, q, v, im.f);
   d2 = im.f;
-  d2.noalias() -= s.damping() * v;
-  d2.noalias() -= s.stiffness() * q;
+  d2.noalias() -= im.kc_rows * Eigen::Map<const Vector>(y, 2 * n);
   if (s.hasInternalForce()) {
     im.g.setZero();
     s.internalForce(t, q, v, im.g);
@@ -266,7 +267,7 @@ int massTimes(N_Vector xv, N_Vector mx, sunrealtype, void* user) {
   Eigen::Map<const Vector> x1(N_VGetArrayPointer(xv), n), x2(N_VGetArrayPointer(xv) + n, n);
   Eigen::Map<Vector> y1(N_VGetArrayPointer(mx), n), y2(N_VGetArrayPointer(mx) + n, n);
   y1 = x1;
-  y2.noalias() = im.system->mass() * x2;
+  y2.noalias() = im.m_rows * x2;
   return 0;
 }
 
@@ -346,6 +347,19 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   im.S.resize(n_, n_);
   im.S.setFromTriplets(pattern.begin(), pattern.end());
   im.S.makeCompressed();
+  {
+    std::vector<Triplet> kc;
+    kc.reserve(K.nonZeros() + C.nonZeros());
+    for (Index c = 0; c < n_; ++c) {
+      for (SparseMatrix::InnerIterator it(K, c); it; ++it) kc.emplace_back(it.row(), c, it.value());
+      for (SparseMatrix::InnerIterator it(C, c); it; ++it) kc.emplace_back(it.row(), n_ + c, it.value());
+    }
+    im.kc_rows.resize(n_, 2 * n_);
+    im.kc_rows.setFromTriplets(kc.begin(), kc.end());
+    im.kc_rows.makeCompressed();
+    im.m_rows = M;
+    im.m_rows.makeCompressed();
+  }
   im.k_pos = positionsIn(im.S, K);
   im.c_pos = positionsIn(im.S, C);
   im.m_pos = positionsIn(im.S, M);
