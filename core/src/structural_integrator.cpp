@@ -43,24 +43,24 @@ IntegratorStatistics& IntegratorStatistics::operator+=(const IntegratorStatistic
 // and are solved through the Schur complement on the displacements,
 //     S x1 = b2 + D b1,   x2 = cj x1 - b1,   S = K + Kt + cj D,
 // which halves the order of the sparse factorisation (S has K's pattern) — the effective
-// stiffness of Newmark-type schemes. S is factorised by KLU (symbolic analysis once, numeric
-// refactorisation at each IDA linear-solver setup). IDA sees this as a custom direct linear
-// solver that embeds its matrix: at setup it reads cj (or γ) and the current state from the
-// integrator and builds S, with the model's tangents, itself.
+// stiffness of Newmark-type schemes. S is factorised by KLU: symbolic analysis once, numeric
+// refactorisation only when the coefficient changed. For IDA this is a custom direct solver
+// (its Jacobian callback records cj and the tangents; setup builds and factorises S); for
+// ARKODE (ARKODE's Newton matrix M − γJ is γ²·S with cj = 1/γ) it embeds its matrix and
+// refreshes S before a solve when γ changed.
 struct StructuralIntegrator::Impl {
   SUNContext ctx = nullptr;
   void* ida = nullptr;
-  N_Vector y = nullptr, yp = nullptr, atol = nullptr;
-  SUNLinearSolver ls = nullptr;  // matrix-embedded: S lives in this solver, not in a SUNMatrix
-  // ARKODE (method sdirk): the mass "matrix" diag(I, M) has its own solver on M's KLU factors.
   void* ark = nullptr;
-  SUNLinearSolver mass_ls = nullptr;
   bool use_ark = false;
-  double factored_cj = -1.0;
+  N_Vector y = nullptr, yp = nullptr, atol = nullptr;
+  SUNLinearSolver ls = nullptr;       // the Schur-complement solver
+  SUNMatrix dummy = nullptr;          // IDA wants a matrix object with a matrix-based solver; S is not in it
+  SUNLinearSolver mass_ls = nullptr;  // ARKODE: diag(I, M) solved with M's KLU factors
+
+  double factored_cj = -1.0;  // cj of the factorisation in `numeric` (linear models reuse it)
   long factorisations = 0;    // numeric KLU factorisations of S (both methods)
   int solves_since_refresh = 0;
-  SUNMatrix mass_dummy = nullptr;
-  SUNMatrix dummy = nullptr;  // IDA needs a matrix object for a matrix-based solver (S is not stored in it)  // cj of the factorisation in `numeric` (linear models reuse it)
 
   const SecondOrderSystem* system = nullptr;
   std::string subsystem;
@@ -72,23 +72,21 @@ struct StructuralIntegrator::Impl {
   // pass, and M. A row-major product is a gather per row: no scattered writes.
   Eigen::SparseMatrix<double, Eigen::RowMajor, Index> kc_rows, m_rows;
   std::vector<Index> k_pos, c_pos, m_pos, kt_pos;
-  mutable SparseMatrix kt, ct;
+  SparseMatrix kt, ct;
   klu_l_common common{};
   klu_l_symbolic* symbolic = nullptr;
   klu_l_numeric* numeric = nullptr;
   klu_l_symbolic* mass_symbolic = nullptr;
   klu_l_numeric* mass_numeric = nullptr;
   // Work vectors (no allocation per call).
-  mutable Vector f, g, rhs;
+  Vector f, g, rhs;
   std::string last_error;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double, Eigen::ColMajor, Index>> mass_factor;
 
   ~Impl() {
     if (ida) IDAFree(&ida);
     if (ark) ARKStepFree(&ark);
     if (ls) SUNLinSolFreeEmpty(ls);
     if (dummy) SUNMatDestroy(dummy);
-    if (mass_dummy) SUNMatDestroy(mass_dummy);
     if (mass_ls) SUNLinSolFreeEmpty(mass_ls);
     if (mass_numeric) klu_l_free_numeric(&mass_numeric, &common);
     if (mass_symbolic) klu_l_free_symbolic(&mass_symbolic, &common);
@@ -281,12 +279,7 @@ int massSolve(SUNLinearSolver ls, SUNMatrix, N_Vector xv, N_Vector bv, sunrealty
 }
 
 // SUNDIALS' messages go into the SolverError instead of straight to stderr.
-void arkErrorHandler(int, const char*, const char* function, char* msg, void* user) {
-  auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
-  im.last_error = std::string(function) + ": " + msg;
-}
-
-void idaErrorHandler(int, const char*, const char* function, char* msg, void* user) {
+void recordSundialsError(int, const char*, const char* function, char* msg, void* user) {
   auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
   im.last_error = std::string(function) + ": " + msg;
 }
@@ -372,9 +365,12 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   im.symbolic = klu_l_analyze(n_, im.S.outerIndexPtr(), im.S.innerIndexPtr(), &im.common);
   if (!im.symbolic) throw SolverError(subsystem_, 0.0, im.common.status, "KLU symbolic analysis failed");
 
-  im.mass_factor.compute(M);
-  if (im.mass_factor.info() != Eigen::Success) {
-    throw SolverError(subsystem_, 0.0, -1, "mass matrix is not positive definite (a DOF without mass?)");
+  // M is factorised once: consistent accelerations (both methods) and ARKODE's mass solves.
+  {
+    SparseMatrix mc = M;  // KLU takes non-const arrays
+    im.mass_symbolic = klu_l_analyze(n_, mc.outerIndexPtr(), mc.innerIndexPtr(), &im.common);
+    im.mass_numeric = im.mass_symbolic ? klu_l_factor(mc.outerIndexPtr(), mc.innerIndexPtr(), mc.valuePtr(), im.mass_symbolic, &im.common) : nullptr;
+    if (!im.mass_numeric) throw SolverError(subsystem_, 0.0, im.common.status, "mass matrix is singular (a DOF without mass?)");
   }
 
   const Index N = 2 * n_;
@@ -408,10 +404,6 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   if (im.use_ark) {
     // Fixed-step L-stable DIRK: no error control, so load discontinuities cost nothing
     // extra, and a constant matrix is factorised once.
-    SparseMatrix mc = M;  // KLU takes non-const arrays
-    im.mass_symbolic = klu_l_analyze(n_, mc.outerIndexPtr(), mc.innerIndexPtr(), &im.common);
-    im.mass_numeric = im.mass_symbolic ? klu_l_factor(mc.outerIndexPtr(), mc.innerIndexPtr(), mc.valuePtr(), im.mass_symbolic, &im.common) : nullptr;
-    if (!im.mass_numeric) throw SolverError(subsystem_, 0.0, im.common.status, "KLU factorisation of the mass matrix failed");
     im.ark = ARKStepCreate(nullptr, arkRhs, 0.0, im.y, im.ctx);
     if (!im.ark) throw std::runtime_error("ARKStepCreate failed");
     auto ack = [&](int flag, const char* call) {
@@ -438,7 +430,7 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
     ack(ARKStepSetMassTimes(im.ark, nullptr, massTimes, &im), "ARKStepSetMassTimes");
     // A linear model: one Newton iteration with the exact matrix solves each stage.
     if (!system.hasInternalForce()) ack(ARKStepSetLinear(im.ark, 0), "ARKStepSetLinear");
-    ack(ARKStepSetErrHandlerFn(im.ark, arkErrorHandler, &im), "ARKStepSetErrHandlerFn");
+    ack(ARKStepSetErrHandlerFn(im.ark, recordSundialsError, &im), "ARKStepSetErrHandlerFn");
     return;
   }
 
@@ -452,7 +444,7 @@ StructuralIntegrator::StructuralIntegrator(std::string subsystem, const SecondOr
   check(IDASetJacFn(im.ida, idaJacobian), subsystem_, 0.0, "IDASetJacFn");
   check(IDASetMaxStep(im.ida, settings_.max_step), subsystem_, 0.0, "IDASetMaxStep");
   check(IDASetMaxOrd(im.ida, settings_.max_order), subsystem_, 0.0, "IDASetMaxOrd");
-  check(IDASetErrHandlerFn(im.ida, idaErrorHandler, &im), subsystem_, 0.0, "IDASetErrHandlerFn");
+  check(IDASetErrHandlerFn(im.ida, recordSundialsError, &im), subsystem_, 0.0, "IDASetErrHandlerFn");
   // Refactorise only when cj has moved by more than this fraction; in between, Newton runs
   // with the previous matrix (IDA rescales the correction by 2/(1 + cj/cj_old)).
   check(IDASetDeltaCjLSetup(im.ida, settings_.refactor_cj_change), subsystem_, 0.0, "IDASetDeltaCjLSetup");
@@ -470,7 +462,10 @@ Vector StructuralIntegrator::consistentAcceleration(double t, const Vector& q, c
     system_.internalForce(t, q, v, g);
     rhs -= g;
   }
-  return im.mass_factor.solve(rhs);
+  if (!klu_l_solve(im.mass_symbolic, im.mass_numeric, n_, 1, rhs.data(), &im.common)) {
+    throw SolverError(subsystem_, t, -1, "mass-matrix solve failed");
+  }
+  return rhs;
 }
 
 void StructuralIntegrator::reinit(double t, const Vector& q, const Vector& v, const Vector& a) {
