@@ -13,7 +13,10 @@ function(hstsim_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-set(HSTSIM_TEST_SUBDIRS core io_config io_hdf5 subsystems coupling app validation CACHE STRING "Test folders to build")
+# Every folder here with a CMakeLists.txt is a test folder.
+file(GLOB HSTSIM_TEST_SUBDIRS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
+list(TRANSFORM HSTSIM_TEST_SUBDIRS REPLACE "/CMakeLists.txt$" "")
+list(SORT HSTSIM_TEST_SUBDIRS)
 foreach(dir ${HSTSIM_TEST_SUBDIRS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

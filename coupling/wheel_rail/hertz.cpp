@@ -1,0 +1,131 @@
+#include "coupling/wheel_rail/hertz.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace hstsim::wheel_rail {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+// AGM from the complementary modulus k' = √(1 − m): starting from k' (not from m) keeps the
+// flat ellipses (m → 1) accurate. Besides K and E it returns S = 1 − E/K = Σ 2^(n−1) c_n²
+// summed directly, so that K − E = K·S has no cancellation for nearly circular patches.
+struct Agm {
+  double K, E, S;
+};
+
+Agm agm(double kp) {
+  const double m = (1.0 - kp) * (1.0 + kp);
+  double a = 1.0, b = kp, S = 0.5 * m, w = 1.0;
+  for (int n = 0; n < 40 && a - b > 1e-17 * a; ++n) {
+    const double c = 0.5 * (a - b);
+    const double an = 0.5 * (a + b);
+    b = std::sqrt(a * b);
+    a = an;
+    S += w * c * c;
+    w *= 2.0;
+  }
+  const double K = pi / (2.0 * a);
+  return {K, K * (1.0 - S), S};
+}
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("wheel_rail::HertzContact: " + what);
+}
+
+}  // namespace
+
+void Material::validate() const {
+  if (!(shear_modulus > 0.0) || !std::isfinite(shear_modulus))
+    throw std::invalid_argument("wheel_rail::Material: shear modulus must be positive, got " +
+                                std::to_string(shear_modulus));
+  if (!(poisson >= 0.0 && poisson <= 0.5))
+    throw std::invalid_argument("wheel_rail::Material: Poisson ratio must be in [0, 0.5], got " +
+                                std::to_string(poisson));
+}
+
+EllipticIntegrals completeEllipticIntegrals(double m) {
+  if (!(m >= 0.0 && m < 1.0))
+    throw std::invalid_argument("completeEllipticIntegrals: parameter m must be in [0, 1), got " +
+                                std::to_string(m));
+  const Agm r = agm(std::sqrt(1.0 - m));
+  return {r.K, r.E};
+}
+
+HertzContact::HertzContact(const Curvatures& c, const Material& material)
+    : A_(0.5 * (c.wheel_rolling + c.rail_rolling)), B_(0.5 * (c.wheel_lateral + c.rail_lateral)) {
+  material.validate();
+  require(A_ > 0.0 && std::isfinite(A_), "rolling curvature sum A must be positive, got " + std::to_string(A_) + " 1/m");
+  require(B_ > 0.0 && std::isfinite(B_), "lateral curvature sum B must be positive, got " + std::to_string(B_) + " 1/m");
+
+  // The major semi-axis lies along the smaller curvature sum. With k' = minor/major the
+  // Hertz condition is C_max/C_min = (m − S)/((1 − m)S) (Johnson, Contact Mechanics §4.2:
+  // B/A = ((a/b)²E − K)/(K − E) for a ≥ b), which falls monotonically from ∞ (k' → 0) to 1
+  // (k' = 1): bisection on ln k' is robust and needs no derivative.
+  const double c_min = std::min(A_, B_), q = std::max(A_, B_) / c_min;
+  const auto ratio = [](double kp) {
+    const Agm r = agm(kp);
+    return (((1.0 - kp) * (1.0 + kp)) - r.S) / (kp * kp * r.S);
+  };
+  double kp = 1.0;
+  if (q > 1.0) {
+    double lo = std::log(1e-12), hi = 0.0;
+    require(ratio(std::exp(lo)) >= q, "curvature ratio too large: " + std::to_string(q));
+    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (ratio(std::exp(mid)) > q ? lo : hi) = mid;
+    }
+    kp = std::exp(0.5 * (lo + hi));
+  }
+  const double m = (1.0 - kp) * (1.0 + kp);
+  e_ = std::sqrt(m);
+  const Agm r = agm(kp);
+  // (K − E)/e² → π/4 for the circle.
+  const double k_minus_e_over_m = m > 0.0 ? r.K * r.S / m : pi / 4.0;
+  const double e_star = material.contactModulus();
+  // major³ = 3N(K − E)/(2π E* C_min e²);  δ = 3N K/(2π E* major).
+  const double major = std::cbrt(3.0 * k_minus_e_over_m / (2.0 * pi * e_star * c_min));
+  const double minor = kp * major;
+  a_coef_ = A_ <= B_ ? major : minor;
+  b_coef_ = A_ <= B_ ? minor : major;
+  delta_coef_ = 3.0 * r.K / (2.0 * pi * e_star * major);
+  stiffness_ = std::pow(delta_coef_, -1.5);
+}
+
+ContactPatch HertzContact::fromForce(double normal_force) const {
+  require(normal_force >= 0.0 && std::isfinite(normal_force),
+          "normal force must be finite and non-negative, got " + std::to_string(normal_force) + " N");
+  if (normal_force == 0.0) return {};
+  const double c = std::cbrt(normal_force);
+  ContactPatch p{a_coef_ * c, b_coef_ * c, normal_force, delta_coef_ * c * c, 0.0};
+  p.max_pressure = 3.0 * normal_force / (2.0 * pi * p.a * p.b);
+  return p;
+}
+
+ContactPatch HertzContact::fromPenetration(double penetration) const {
+  require(std::isfinite(penetration), "penetration must be finite");
+  if (penetration <= 0.0) return {};
+  ContactPatch p = fromForce(stiffness_ * std::pow(penetration, 1.5));
+  p.penetration = penetration;
+  return p;
+}
+
+double zhaiHertzCoefficient(double wheel_radius, ZhaiTread tread) {
+  if (!(wheel_radius > 0.0) || !std::isfinite(wheel_radius))
+    throw std::invalid_argument("zhaiHertzCoefficient: wheel radius must be positive, got " +
+                                std::to_string(wheel_radius) + " m");
+  return tread == ZhaiTread::Worn ? 3.86e-8 * std::pow(wheel_radius, -0.115)
+                                  : 4.57e-8 * std::pow(wheel_radius, -0.149);
+}
+
+double zhaiHertzForce(double penetration, double wheel_radius, ZhaiTread tread) {
+  const double g = zhaiHertzCoefficient(wheel_radius, tread);
+  if (std::isnan(penetration)) throw std::invalid_argument("zhaiHertzForce: penetration is NaN");
+  return penetration > 0.0 ? std::pow(penetration / g, 1.5) : 0.0;
+}
+
+}  // namespace hstsim::wheel_rail
