@@ -73,13 +73,24 @@ HertzContact::HertzContact(const Curvatures& c, const Material& material)
   };
   double kp = 1.0;
   if (q > 1.0) {
+    // Secant iteration on ln k' from Greenwood's estimate k' ≈ q^(−2/3), kept inside a
+    // bracket that shrinks with every evaluation: 4–6 AGM evaluations instead of ~50 for plain
+    // bisection (the wheel–rail time loop builds a patch per contact and step), same root.
+    const double lq = std::log(q);
+    const auto f = [&](double x) { return std::log(ratio(std::exp(x))) - lq; };  // decreasing in x
     double lo = std::log(1e-12), hi = 0.0;
-    require(ratio(std::exp(lo)) >= q, "curvature ratio too large: " + std::to_string(q));
-    for (int it = 0; it < 200 && hi - lo > 1e-15; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (ratio(std::exp(mid)) > q ? lo : hi) = mid;
+    require(f(lo) >= 0.0, "curvature ratio too large: " + std::to_string(q));
+    double x0 = std::clamp(-2.0 / 3.0 * lq, lo, hi), f0 = f(x0);
+    double x1 = std::clamp(x0 + 1e-3, lo, hi), f1 = f(x1);
+    for (int it = 0; it < 100 && std::abs(x1 - x0) > 1e-15 * std::max(1.0, std::abs(x1)); ++it) {
+      (f1 > 0.0 ? lo : hi) = x1;
+      double x2 = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : 0.5 * (lo + hi);
+      if (!(x2 > lo && x2 < hi)) x2 = 0.5 * (lo + hi);  // secant left the bracket: bisect
+      x0 = x1, f0 = f1;
+      x1 = x2, f1 = f(x1);
+      if (f1 == 0.0) break;
     }
-    kp = std::exp(0.5 * (lo + hi));
+    kp = std::exp(x1);
   }
   const double m = (1.0 - kp) * (1.0 + kp);
   e_ = std::sqrt(m);
