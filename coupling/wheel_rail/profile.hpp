@@ -1,0 +1,68 @@
+#pragma once
+// Wheel and rail profiles: reading (plain two-column text, SIMPACK .prw/.prr) and a smoothing
+// spline z(y) with continuous slope and curvature, as the contact search and Hertz need.
+//
+// Profile frame (both wheel and rail, as in the SIMPACK files after their own transforms):
+//   y lateral [m], positive OUTWARD (towards the field side, away from the track centre);
+//   z [m], positive DOWNWARD (towards the rail for a wheel, into the rail for a rail).
+// Wheel: z is the radius increase over the nominal rolling radius (flange tip z ≈ +28 mm for
+// S1002; y = 0 is the rolling circle). Rail: z is the depth below the profile origin.
+#include <string>
+#include <vector>
+
+namespace hstsim::wheel_rail {
+
+struct ProfilePoints {
+  std::vector<double> y, z;  // m, profile frame, ascending y (single-valued z(y))
+  std::string source;        // file name (or a label), used in messages
+};
+
+// Reads a profile file. A file containing "point.begin" is read as SIMPACK .prw/.prr (lengths
+// divided by its units.len.f), anything else as two columns "y z" in mm ('#' starts a comment;
+// a comment "# unit: m" (mm, cm, m) changes the unit). Throws InputError "file:line: what" for an
+// unreadable file, fewer than 4 points, y not strictly monotonic, an unknown unit, an
+// unsupported SIMPACK transform.
+ProfilePoints readProfilePoints(const std::string& path);
+
+// Cants an upright rail profile by `cant` (e.g. 1/40): rotates it about its origin so that the
+// head tilts towards the track centre (−y), then moves the origin to the new top of the head.
+// Not for profiles that already carry the cant (MBench_UIC60_v3.prr does: its gauge flank is
+// inclined 1:40 and its field flank 3:40, i.e. UIC60's 1:20 flanks rotated by 1:40).
+ProfilePoints inclineRail(const ProfilePoints& rail, double cant);
+
+// Smoothing spline (Reinsch 1967): the natural cubic f minimising ∫ f''² dy subject to
+// Σ (f(y_i) − z_i)² ≤ n σ², so f, f', f'' are continuous. σ is the data resolution, fixed once
+// (not tuned): by default 1e-9 m, the last printed digit (1e-6 mm) of the 8-significant-digit
+// values of 10–100 mm in the benchmark files. The smoothing parameter α of the equivalent penalised
+// form Σ (f_i − z_i)² + α ∫ f''² follows from σ by bisection. The spline thus removes only noise
+// at the level of the printed digits (near-duplicate points, rounding) and keeps every feature the
+// file resolves — a bandwidth-type choice (kernel width = median point spacing) was tried first
+// and rounded the rail gauge corner by 0.2 mm and the wheel flange by 13 µm, too much for Hertz.
+// Points closer than 1 µm in y to the previous kept point are dropped first: they only occur on
+// near-vertical rail flanks, which a z(y) description cannot resolve anyway, and they would make
+// the spline system singular to rounding.
+class Profile {
+ public:
+  struct Eval {
+    double z, dz, d2z;  // z(y), dz/dy, d²z/dy²
+  };
+  explicit Profile(const ProfilePoints& points, double resolution = 1e-9);
+
+  Eval eval(double y) const;  // clamped (linear extension) outside [yMin, yMax]
+  double z(double y) const { return eval(y).z; }
+  double yMin() const { return t_.front(); }
+  double yMax() const { return t_.back(); }
+  double smoothingParameter() const { return alpha_; }  // α [m³]
+  double resolution() const { return resolution_; }      // σ [m]
+  const ProfilePoints& points() const { return points_; }
+
+ private:
+  ProfilePoints points_;
+  std::vector<double> t_, g_, gamma_;  // knots, spline values, second derivatives
+  double alpha_ = 0, resolution_ = 0;
+};
+
+// readProfilePoints → inclineRail when cant ≠ 0 → Profile.
+Profile loadProfile(const std::string& path, double cant = 0.0, double resolution = 1e-9);
+
+}  // namespace hstsim::wheel_rail

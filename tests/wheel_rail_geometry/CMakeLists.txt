@@ -1,0 +1,1 @@
+hstsim_add_gtest(test_wheel_rail_geometry SOURCES test_wheel_rail_geometry.cpp LIBS hstsim_coupling LABELS unit)

@@ -1,0 +1,337 @@
+// Wheel–rail profiles, rigid contact geometry, contact table and equivalent conicity.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "coupling/wheel_rail/conicity.hpp"
+#include "coupling/wheel_rail/contact_geometry.hpp"
+#include "coupling/wheel_rail/profile.hpp"
+#include "hstsim/core/error.hpp"
+
+namespace wr = hstsim::wheel_rail;
+
+namespace {
+
+std::string data(const std::string& name) { return std::string(HSTSIM_TEST_DATA_DIR) + "/" + name; }
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// The message of the InputError that reading `path` throws ("" if none).
+std::string readError(const std::string& path) {
+  try {
+    wr::readProfilePoints(path);
+  } catch (const hstsim::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Mean dy/dz of a rail flank between depths z0 and z1 (raw points; side −1 gauge, +1 field).
+double flankTaper(const wr::ProfilePoints& p, int side, double z0, double z1) {
+  double yA = 0, yB = 0;
+  for (std::size_t i = 0; i + 1 < p.y.size(); ++i) {
+    if ((p.y[i] < 0) != (side < 0)) continue;
+    for (const double zt : {z0, z1})
+      if ((p.z[i] - zt) * (p.z[i + 1] - zt) <= 0 && p.z[i] != p.z[i + 1])
+        (zt == z0 ? yA : yB) = p.y[i] + (zt - p.z[i]) * (p.y[i + 1] - p.y[i]) / (p.z[i + 1] - p.z[i]);
+  }
+  return std::abs(yB - yA) / (z1 - z0);
+}
+
+// S1002 / UIC60 (cant built into the file), benchmark geometry, and its table (±10 mm, 0.2 mm
+// base step); each built once per test process.
+const wr::ContactGeometry& geometry() {
+  static const wr::ContactGeometry g(wr::loadProfile(data("MBench_S1002_v3.prw")),
+                                     wr::loadProfile(data("MBench_UIC60_v3.prr")));
+  return g;
+}
+struct Benchmark {
+  const wr::ContactGeometry& geometry = ::geometry();
+  wr::ContactTable table{geometry, 0.010, 2e-4};
+};
+const Benchmark& benchmark() {
+  static const Benchmark b;
+  return b;
+}
+
+}  // namespace
+
+TEST(WheelRailProfile, ReadsSimpackWheelWithMirrorAndUnits) {
+  const wr::ProfilePoints p = wr::readProfilePoints(data("MBench_S1002_v3.prw"));
+  ASSERT_EQ(p.y.size(), 399u);  // the file's point block, its first (commented) point excluded
+  // mirror.y = 1: y → −y; units.len.f = 1000: mm → m. Exact up to double rounding.
+  EXPECT_NEAR(p.y.front(), -69.612628e-3, 1e-15);  // file's first point (69.612628, 13.485642) mm
+  EXPECT_NEAR(p.z.front(), 13.485642e-3, 1e-15);
+  EXPECT_NEAR(p.y.back(), 60.0e-3, 1e-15);  // file's last point (−60.0, −2.6356764) mm
+  EXPECT_NEAR(p.z.back(), -2.6356764e-3, 1e-15);
+}
+
+TEST(WheelRailProfile, ReadsSimpackRail) {
+  const wr::ProfilePoints p = wr::readProfilePoints(data("MBench_UIC60_v3.prr"));
+  ASSERT_EQ(p.y.size(), 495u);
+  EXPECT_NEAR(p.y.front(), -43.704898e-3, 1e-15);
+  EXPECT_NEAR(p.z.front(), 38.510726e-3, 1e-15);
+  EXPECT_NEAR(p.y.back(), 30.595912e-3, 1e-15);
+  EXPECT_NEAR(p.z.back(), 36.653225e-3, 1e-15);
+}
+
+TEST(WheelRailProfile, Uic60FileAlreadyCarriesTheOneInFortyCant) {
+  // UIC60's head flanks taper 1:20. Canted 1:40 towards the track, the gauge flank (−y) tapers
+  // 1:20 − 1:40 = 1:40 and the field flank 1:20 + 1:40 = 3:40; upright both would taper 1:20.
+  // Tolerance 5 %: the flanks are sampled between 20 and 30 mm depth, where they are straight.
+  const wr::ProfilePoints p = wr::readProfilePoints(data("MBench_UIC60_v3.prr"));
+  const double gauge = flankTaper(p, -1, 0.020, 0.030), field = flankTaper(p, +1, 0.020, 0.030);
+  std::printf("[figure] UIC60 file flank tapers: gauge 1:%.1f, field 1:%.1f -> cant 1:%.1f\n", 1 / gauge, 1 / field,
+              2 / (field - gauge));
+  EXPECT_NEAR(0.5 * (field - gauge), 1.0 / 40, 0.05 / 40);
+  EXPECT_NEAR(0.5 * (field + gauge), 1.0 / 20, 0.05 / 20);
+  // Un-canting it by −1:40 gives the upright rail: equal tapers of 1:20.
+  const wr::ProfilePoints up = wr::inclineRail(p, -1.0 / 40);
+  EXPECT_NEAR(flankTaper(up, -1, 0.020, 0.030), 1.0 / 20, 0.05 / 20);
+  EXPECT_NEAR(flankTaper(up, +1, 0.020, 0.030), 1.0 / 20, 0.05 / 20);
+}
+
+TEST(WheelRailProfile, BadFilesNameFileAndLine) {
+  auto hasLine = [](const std::string& msg, const std::string& path, int line) {
+    return msg.rfind(path + ":" + std::to_string(line) + ": ", 0) == 0;
+  };
+  const std::string missing = testing::TempDir() + "no_such_profile.txt";
+  EXPECT_TRUE(hasLine(readError(missing), missing, 0)) << readError(missing);
+
+  const std::string few = writeTemp("few.txt", "# y z in mm\n0 0\n1 0\n2 0.1\n");
+  EXPECT_TRUE(hasLine(readError(few), few, 4)) << readError(few);
+  EXPECT_NE(readError(few).find("too few"), std::string::npos);
+
+  const std::string nonmono = writeTemp("nonmono.txt", "0 0\n1 0\n3 0.1\n2 0.2\n4 0.3\n");
+  EXPECT_TRUE(hasLine(readError(nonmono), nonmono, 4)) << readError(nonmono);
+  EXPECT_NE(readError(nonmono).find("monotonic"), std::string::npos);
+
+  const std::string unit = writeTemp("unit.txt", "# unit: furlong\n0 0\n1 0\n2 0\n3 0\n");
+  EXPECT_TRUE(hasLine(readError(unit), unit, 1)) << readError(unit);
+  EXPECT_NE(readError(unit).find("unit"), std::string::npos);
+
+  const std::string simpackHead =
+      "  spline.begin\n    units.len.f = 0.0\n    point.begin\n0 0\n1 0\n2 0\n3 0\n    point.end\n";
+  const std::string zeroUnit = writeTemp("zero_unit.prr", simpackHead);
+  EXPECT_TRUE(hasLine(readError(zeroUnit), zeroUnit, 2)) << readError(zeroUnit);
+
+  const std::string named = writeTemp("named.prr", "units.len = 'inch'  ! unit\n" + simpackHead);
+  EXPECT_TRUE(hasLine(readError(named), named, 1)) << readError(named);
+  EXPECT_NE(readError(named).find("inch"), std::string::npos);
+}
+
+TEST(WheelRailProfile, SmoothingReproducesThePoints) {
+  // The discrepancy principle fixes the RMS residual at σ = 1 nm (the files' last printed digit);
+  // single residuals can be larger where the data turn sharply: 20 nm (20 σ), still 1000 times
+  // below the Hertz approach (~20 µm at 10 kN). Over the wheel and the rail head down to the 14 mm
+  // gauge depth; below it the rail flanks carry the near-duplicate points that are dropped
+  // (closer than 1 µm in y) and are never touched by a wheel.
+  for (const char* name : {"MBench_S1002_v3.prw", "MBench_UIC60_v3.prr"}) {
+    const wr::Profile prof = wr::loadProfile(data(name));
+    const wr::ProfilePoints& p = prof.points();
+    double worst = 0;
+    for (std::size_t i = 0; i < p.y.size(); ++i)
+      if (p.z[i] <= 0.014 || name[10] == '0') worst = std::max(worst, std::abs(prof.z(p.y[i]) - p.z[i]));
+    std::printf("[figure] %s: smoothing alpha = %.3g m^3, max |spline - point| = %.3g um\n", name,
+                prof.smoothingParameter(), worst * 1e6);
+    EXPECT_LT(worst, 2e-8) << name;
+  }
+}
+
+TEST(WheelRailContact, SymmetricPairAtCentreIsSymmetric) {
+  const wr::ContactState s = geometry().solve(0.0);
+  ASSERT_TRUE(s.valid);
+  const wr::ContactPoint &l = s.wheel[0].points[0], &r = s.wheel[1].points[0];
+  // Both sides run the same arithmetic with mirrored signs; the root solve stops at 1e-13 m.
+  EXPECT_NEAR(l.radius - r.radius, 0.0, 1e-9);
+  EXPECT_NEAR(l.angle - r.angle, 0.0, 1e-9);
+  EXPECT_NEAR(s.pose.roll, 0.0, 1e-9);
+  EXPECT_NEAR(l.penetration, 0.0, 1e-9);
+  EXPECT_NEAR(r.penetration, 0.0, 1e-9);
+  std::printf("[figure] S1002/UIC60 y=0: rail y %.3f mm, wheel y %.3f mm, angle %.4f rad, r %.5f m\n",
+              l.yRail * 1e3, l.yWheel * 1e3, l.angle, l.radius);
+  // Mirror symmetry for a lateral shift, too: Δr(−y) = −Δr(y).
+  for (const double y : {0.002, 0.005}) {
+    const wr::KinematicPoint p = wr::kinematicAt(benchmark().table, y), m = wr::kinematicAt(benchmark().table, -y);
+    EXPECT_NEAR(p.deltaRadius, -m.deltaRadius, 1e-9);
+    EXPECT_GT(p.deltaRadius, 0.0);  // moved left: the left wheel rolls on the larger radius
+    EXPECT_GT(p.roll, 0.0);         // … and the left side rises
+  }
+}
+
+TEST(WheelRailContact, ConicalWheelOnCircularRailGivesTwoLambdaY) {
+  // Cone of conicity 1:20 (radius decreases outwards) on a rail head of radius 20 mm.
+  const double lambda = 0.05, R = 20.0;
+  std::string cone = "# conical wheel, y z in mm\n", rail = "# circular rail head R20, y z in mm\n";
+  for (int i = -70; i <= 70; ++i) cone += std::to_string(i) + " " + std::to_string(-lambda * i) + "\n";
+  for (int i = -195; i <= 195; ++i) {
+    const double y = 0.1 * i;
+    char line[64];
+    std::snprintf(line, sizeof line, "%.6f %.9f\n", y, R - std::sqrt(R * R - y * y));
+    rail += line;
+  }
+  const wr::ContactGeometry g(wr::loadProfile(writeTemp("cone.txt", cone)),
+                              wr::loadProfile(writeTemp("circle.txt", rail)));
+  // Closed form. Without roll, both contacts stay at the rail point of slope λ and the wheel
+  // sections under it move by ∓y: Δr = 2λy exactly. The rigid wheelset also rolls, φ = Δr/(2 b_c)
+  // (b_c: half the distance of the contact points), which moves each wheel's contact section by
+  // (r0 + R) φ more (r0 from the rotation about the axle, R from the contact sliding round the rail
+  // head as the cone tilts): Δr = 2λ (y + (r0 + R) φ), i.e. Δr = 2λy / (1 − λ (r0 + R)/b_c).
+  // Tolerances: 1e-9 m at zero roll (the root solve's level); with roll 1e-3 relative for Δr
+  // (neglected terms O(λ φ) ≈ 3e-4 at 5 mm) and 3e-3 for φ (its lever, the wheel sections'
+  // semi-distance, differs from b_c by O(R λ) = 1 mm, 0.14 %).
+  const double r0 = g.geometry().nominalRadius, bc = g.railOffset() - R * 1e-3 * std::sin(lambda);
+  const double k = 1.0 / (1.0 - lambda * (r0 + R * 1e-3) / bc);
+  for (const double y : {-0.005, -0.003, -0.001, 0.001, 0.003, 0.005}) {
+    const wr::ContactState s = g.solve(y);
+    ASSERT_TRUE(s.valid);
+    const wr::ContactState flat = g.evaluate({y, s.pose.z, 0.0, 0.0});
+    EXPECT_NEAR(flat.wheel[0].points[0].radius - flat.wheel[1].points[0].radius, 2 * lambda * y, 1e-9);
+    EXPECT_NEAR(s.wheel[0].points[0].radius - s.wheel[1].points[0].radius, 2 * lambda * y * k,
+                1e-3 * 2 * lambda * std::abs(y));
+    EXPECT_NEAR(s.pose.roll, lambda * y * k / bc, 3e-3 * lambda * std::abs(y) / bc);
+  }
+  const wr::ContactTable table(g, 0.006, 2e-4);
+  const double ce = wr::equivalentConicity(table, 0.003);
+  std::printf("[figure] cone 1:20 on R20 rail: equivalent conicity at 3 mm = %.5f (closed form with roll %.5f, "
+              "without %.5f)\n", ce, lambda * k, lambda);
+  EXPECT_NEAR(ce, lambda * k, 1e-3 * lambda);
+}
+
+TEST(WheelRailContact, TableMatchesOnlineSearch) {
+  // Midpoints of all table intervals (the farthest from the nodes). Tolerances, twice the table's
+  // refinement criteria: 1 µm in rolling radius (Δr enters the conicity, ~0.1 mm at 3 mm: 1 %),
+  // 20 µm in rail position (contact patches are several mm wide), 1e-3 rad in contact angle and
+  // 1e-5 rad in roll (both tilt the normal force by < 0.1 %).
+  const Benchmark& b = benchmark();
+  const auto& y = b.table.nodes();
+  double eR = 0, eY = 0, eA = 0, eP = 0;
+  for (std::size_t i = 0; i + 1 < y.size(); ++i) {
+    if (y[i + 1] - y[i] < 1e-6) continue;  // the jump interval itself
+    const double ym = 0.5 * (y[i] + y[i + 1]);
+    const wr::ContactState t = b.table.lookup(ym), o = b.geometry.solve(ym);
+    ASSERT_TRUE(t.valid && o.valid);
+    for (int s = 0; s < 2; ++s) {
+      eR = std::max(eR, std::abs(t.wheel[s].points[0].radius - o.wheel[s].points[0].radius));
+      eY = std::max(eY, std::abs(t.wheel[s].points[0].yRail - o.wheel[s].points[0].yRail));
+      eA = std::max(eA, std::abs(t.wheel[s].points[0].angle - o.wheel[s].points[0].angle));
+    }
+    eP = std::max(eP, std::abs(t.pose.roll - o.pose.roll));
+  }
+  std::printf("[figure] table (%zu nodes, base step 0.2 mm) vs online at interval midpoints: radius %.3g um, rail y "
+              "%.3g um, angle %.3g rad, roll %.3g rad\n", y.size(), eR * 1e6, eY * 1e6, eA, eP);
+  EXPECT_LT(eR, 1e-6);
+  EXPECT_LT(eY, 2e-5);
+  EXPECT_LT(eA, 1e-3);
+  EXPECT_LT(eP, 1e-5);
+}
+
+TEST(WheelRailContact, FlangeContactShiftS1002Uic60) {
+  // Flange contact begins at the first jump (y > 0) after which the left contact angle exceeds
+  // 0.5 rad (tread angles of S1002 stay below 0.2 rad, the flange flank is at ~70°); the table
+  // also has tread jumps (S1002/UIC60 1:40 has two nearly equal tread minima at y ≈ 0).
+  const Benchmark& b = benchmark();
+  double flange = 0;
+  for (const double j : b.table.jumps()) {
+    std::printf("[figure] S1002/UIC60 1:40 contact jump at y = %+.3f mm\n", j * 1e3);
+    if (j > 0 && b.table.lookup(j + 1e-6).wheel[0].points[0].angle > 0.5 && (flange == 0 || j < flange)) flange = j;
+  }
+  // First shift where the left wheel has a flange contact within the two-point tolerance: online
+  // search on a 0.01 mm grid.
+  double twoPoint = 0;
+  for (double y = 0.004; y < 0.010 && twoPoint == 0; y += 1e-5) {
+    const wr::ContactState s = b.geometry.solve(y);
+    for (int k = 0; k < s.wheel[0].count; ++k)
+      if (s.wheel[0].points[k].angle > 0.5) twoPoint = y;
+  }
+  const wr::ContactState before = b.table.lookup(flange - 1e-6), after = b.table.lookup(flange + 1e-6);
+  std::printf("[figure] S1002/UIC60 1:40: flange contact from y = %.3f mm (jump: angle %.3f -> %.3f rad, rail y "
+              "%.2f -> %.2f mm); a flange minimum within 0.1 mm of touching from y = %.2f mm\n",
+              flange * 1e3, before.wheel[0].points[0].angle, after.wheel[0].points[0].angle,
+              before.wheel[0].points[0].yRail * 1e3, after.wheel[0].points[0].yRail * 1e3, twoPoint * 1e3);
+  EXPECT_GT(flange, 0.005);  // physically plausible band for this pair (≈ 6–9 mm); not tuned
+  EXPECT_LT(flange, 0.010);
+}
+
+TEST(WheelRailContact, EquivalentConicityS1002Uic60) {
+  const Benchmark& b = benchmark();
+  for (const double a : {0.001, 0.002, 0.003, 0.004, 0.005})
+    std::printf("[figure] S1002/UIC60 1:40, gauge 1435, flange back 1360: tan(gamma_e)(A = %.0f mm) = %.4f\n", a * 1e3,
+                wr::equivalentConicity(b.table, a));
+  const wr::KinematicPoint k0 = wr::kinematicAt(b.table, 0.0);
+  std::printf("[figure] roll coefficient at y=0: %.4f; contact-angle difference at 3 mm: %.4f rad\n",
+              k0.rollCoefficient,
+              wr::kinematicAt(b.table, 0.003).deltaAngle);
+  const double ce = wr::equivalentConicity(b.table, 0.003);
+  EXPECT_GT(ce, 0.1);  // plausible band for this pair at 3 mm; reported, not tuned
+  EXPECT_LT(ce, 0.25);
+}
+
+TEST(WheelRailContact, YawMovesTheContactAlongTheRail) {
+  // Exact 3D search: the contact leads/lags the axle by x ≈ −r tanδ ψ (small yaw, first order);
+  // 2 % covers the O(ψ²) and roll terms at ψ = 10 mrad.
+  const double psi = 0.01;
+  const wr::ContactState s = geometry().solve(0.0, psi);
+  ASSERT_TRUE(s.valid);
+  for (int side = 0; side < 2; ++side) {
+    const wr::ContactPoint& c = s.wheel[side].points[0];
+    EXPECT_NEAR(std::abs(c.x), c.radius * std::tan(std::abs(c.angle)) * psi,
+                0.02 * c.radius * std::tan(std::abs(c.angle)) * psi);
+  }
+  // Manchester case A-2.2 (ψ = 2.4 mrad per mm of y), geometry part, left wheel.
+  for (int mm = 0; mm <= 10; mm += 2) {
+    const double y = mm * 1e-3;
+    const wr::ContactState t = geometry().solve(y, 2.4e-3 * mm);
+    for (int k = 0; k < t.wheel[0].count; ++k)
+      std::printf("[figure] A-2.2 y=%2d mm: left contact %d: rail y %7.2f mm, angle %.4f rad, r %.5f m, gap %.3g um\n",
+                  mm, k, t.wheel[0].points[k].yRail * 1e3, t.wheel[0].points[k].angle, t.wheel[0].points[k].radius,
+                  -t.wheel[0].points[k].penetration * 1e6);
+  }
+}
+
+TEST(WheelRailContact, RailDisplacementsActLikeWheelsetDisplacements) {
+  // Both rails moved 1 mm to the left (left rail outward, right rail inward, in their own frames)
+  // is the wheelset moved 1 mm to the right; both rails raised 0.5 mm raise the wheelset by as
+  // much. Same arithmetic up to rounding and the 1e-13 m root tolerance: 1e-9.
+  const wr::ContactGeometry& g = geometry();
+  const double y = 0.003, d = 0.001;
+  const wr::ContactState moved =
+      g.solve(y, 0.0, {wr::RailDisplacement{d, 0.0, 0.0}, wr::RailDisplacement{-d, 0.0, 0.0}});
+  const wr::ContactState ref = g.solve(y - d);
+  ASSERT_TRUE(moved.valid && ref.valid);
+  for (int s = 0; s < 2; ++s) {
+    EXPECT_NEAR(moved.wheel[s].points[0].radius, ref.wheel[s].points[0].radius, 1e-9);
+    EXPECT_NEAR(moved.wheel[s].points[0].yRail, ref.wheel[s].points[0].yRail, 1e-9);
+  }
+  const wr::ContactState raised =
+      g.solve(y, 0.0, {wr::RailDisplacement{0.0, 5e-4, 0.0}, wr::RailDisplacement{0.0, 5e-4, 0.0}});
+  EXPECT_NEAR(raised.pose.z - g.solve(y).pose.z, 5e-4, 1e-9);
+  // A rolled rail (10 mrad, head outward) is handled: two-sided contact found, figure printed.
+  const double alpha = 0.01;
+  const wr::ContactState rolled = g.solve(0.0, 0.0, {wr::RailDisplacement{0.0, 0.0, alpha}, wr::RailDisplacement{}});
+  ASSERT_TRUE(rolled.valid);
+  std::printf("[figure] left rail rolled 10 mrad outward: left contact angle %.4f rad (rail y %.2f mm)\n",
+              rolled.wheel[0].points[0].angle, rolled.wheel[0].points[0].yRail * 1e3);
+}
+
+TEST(WheelRailContact, LiftedWheelIsNoContactNotACrash) {
+  const wr::ContactGeometry& g = geometry();
+  const wr::ContactState up = g.evaluate({0.0, 0.02, 0.0, 0.0});  // raised 20 mm > maxGap 10 mm
+  EXPECT_FALSE(up.valid);
+  EXPECT_EQ(up.wheel[0].count, 0);
+  EXPECT_EQ(up.wheel[1].count, 0);
+  const wr::ContactState off = g.solve(0.3);  // wheels beside the rails
+  EXPECT_FALSE(off.valid);
+  wr::WheelsetPose pose = g.solve(0.0).pose;
+  pose.z -= 1e-4;  // 0.1 mm lower than touching
+  const wr::ContactState pressed = g.evaluate(pose);
+  ASSERT_TRUE(pressed.valid);
+  EXPECT_NEAR(pressed.wheel[0].points[0].penetration, 1e-4, 1e-9);  // gaps shift 1:1 with z
+}
