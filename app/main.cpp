@@ -12,6 +12,7 @@
 
 #include "app/report.hpp"
 #include "app/runner.hpp"
+#include "app/wheelrail_command.hpp"
 #include "hstsim/build_info.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/io/config_visitors.hpp"
@@ -84,6 +85,25 @@ int main(int argc, char** argv) {
   modes->add_option("-n,--count", modes_count, "Number of modes")->check(CLI::Range(1, 500));
   modes->add_option("--set", modes_sets, "Override a case value: key.path=value (repeatable)");
 
+  auto* wheelrail = cli.add_subcommand("wheelrail", "Wheel–rail tools on a profile pair");
+  wheelrail->require_subcommand(1);
+  app::WheelRailGeometryOptions wr_geo;
+  auto* wr_geometry = wheelrail->add_subcommand("geometry", "Contact-geometry table, Δr, contact-angle and conicity curves");
+  auto addPair = [](CLI::App* c, app::WheelRailPairOptions& p) {
+    c->add_option("--wheel", p.wheel, "Wheel profile (.prw or two columns y z in mm)")->required();
+    c->add_option("--rail", p.rail, "Rail profile (.prr or two columns y z in mm)")->required();
+    c->add_option("--cant", p.cant, "Rail inclination to apply, e.g. 0.025 for 1:40 (0: the profile is already canted)");
+    c->add_option("--gauge", p.gauge, "Track gauge measured 14 mm below the rail top, m");
+    c->add_option("--flange-back", p.flange_back, "Flange-back distance, m");
+    c->add_option("--radius", p.radius, "Nominal rolling radius, m");
+  };
+  addPair(wr_geometry, wr_geo.pair);
+  wr_geometry->add_option("--ymax", wr_geo.y_max, "Table range ±ymax, m");
+  wr_geometry->add_option("--step", wr_geo.step, "Table node spacing, m");
+  wr_geometry->add_option("-o,--output", wr_geo.output, "HDF5 output file")->required();
+  wr_geometry->add_option("--csv", wr_geo.csv, "Also write the Δr / contact-angle / roll curves as CSV");
+  wr_geometry->add_flag("--json", wr_geo.json, "Summary as JSON");
+
   auto* info = cli.add_subcommand("info", "Versions of hstsim and its dependencies");
 
   std::string schema_out;
@@ -136,6 +156,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+    if (*wr_geometry) return app::wheelRailGeometry(wr_geo);
     if (*info) {
       printInfo();
       return 0;

@@ -224,3 +224,27 @@ TEST(Cli, RestartFromAnEarlierCheckpointRecomputesTheSameResults) {
   expectIdenticalResults(ref / "results.h5", again / "results.h5");
   EXPECT_EQ(runHstsim("run -q").code, 1) << "run without a case or --restart is bad input";
 }
+
+TEST(Cli, WheelRailGeometryWritesTablesAndRejectsBadProfiles) {
+  const fs::path out = scratch("wheelrail") / "s1002_uic60.h5";
+  fs::create_directories(out.parent_path());
+  const std::string data = std::string(HSTSIM_SOURCE_DIR) + "/tests/wheel_rail_geometry/data/";
+  const std::string pair = "--wheel '" + data + "MBench_S1002_v3.prw' --rail '" + data + "MBench_UIC60_v3.prr'";
+  const Result r = runHstsim("wheelrail geometry " + pair + " -o '" + out.string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"tan_gamma_e\""), std::string::npos) << r.out;
+  const hstsim::io::ResultsReader file(out);
+  const Eigen::MatrixXd con = file.read("wheel_rail/equivalent_conicity");
+  ASSERT_EQ(con.cols(), 2);
+  // The same pair's conicity as the geometry library's own test figure (0.185 at 3 mm):
+  // the command writes what the library computes.
+  EXPECT_NEAR(con(2, 1), 0.185, 0.001);
+  EXPECT_GT(file.read("wheel_rail/contact_table").rows(), 100);
+
+  const fs::path bad = scratch("wheelrail_bad.h5");
+  const Result b = runHstsim("wheelrail geometry --wheel '" + data + "no_such.prw' --rail '" + data +
+                             "MBench_UIC60_v3.prr' -o '" + bad.string() + "'");
+  EXPECT_EQ(b.code, 1);
+  EXPECT_NE(b.err.find("no_such.prw"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(bad));
+}
