@@ -58,10 +58,13 @@ CreepForce Fastsim::evaluate(const ContactPatch& patch, const Creepage& s, doubl
       py -= s.eta * inv_l2 * (x_prev - x) + 0.5 * s.phi * inv_l3 * (x_prev * x_prev - x * x);
       x_prev = x;
       const double bound = bound_scale * shape_[static_cast<std::size_t>(j * nx + i)];
-      const double p = std::hypot(px, py);
-      if (p > bound) {  // slip: traction on the bound, in the direction of the predictor
-        px *= bound / p;
-        py *= bound / p;
+      // Compared squared: the square root (and no std::hypot, whose overflow guards cost more
+      // than the rest of the cell) only where the cell slips. Tractions are far from overflow.
+      const double p2 = px * px + py * py;
+      if (p2 > bound * bound) {  // slip: traction on the bound, in the direction of the predictor
+        const double scale = bound / std::sqrt(p2);
+        px *= scale;
+        py *= scale;
       }
       f.fx += px * w;
       f.fy += py * w;

@@ -80,15 +80,18 @@ HertzContact::HertzContact(const Curvatures& c, const Material& material)
     const auto f = [&](double x) { return std::log(ratio(std::exp(x))) - lq; };  // decreasing in x
     double lo = std::log(1e-12), hi = 0.0;
     require(f(lo) >= 0.0, "curvature ratio too large: " + std::to_string(q));
+    const auto narrow = [&](double x, double fx) { (fx > 0.0 ? lo : hi) = x; };
     double x0 = std::clamp(-2.0 / 3.0 * lq, lo, hi), f0 = f(x0);
-    double x1 = std::clamp(x0 + 1e-3, lo, hi), f1 = f(x1);
-    for (int it = 0; it < 100 && std::abs(x1 - x0) > 1e-15 * std::max(1.0, std::abs(x1)); ++it) {
-      (f1 > 0.0 ? lo : hi) = x1;
+    narrow(x0, f0);
+    double x1 = x0 + (x0 + 1e-3 <= hi ? 1e-3 : -1e-3), f1 = f(x1);  // two distinct starting points
+    narrow(x1, f1);
+    for (int it = 0; it < 100 && f1 != 0.0; ++it) {
       double x2 = f1 != f0 ? x1 - f1 * (x1 - x0) / (f1 - f0) : 0.5 * (lo + hi);
       if (!(x2 > lo && x2 < hi)) x2 = 0.5 * (lo + hi);  // secant left the bracket: bisect
       x0 = x1, f0 = f1;
       x1 = x2, f1 = f(x1);
-      if (f1 == 0.0) break;
+      narrow(x1, f1);
+      if (std::abs(x1 - x0) <= 1e-15 * std::max(1.0, std::abs(x1))) break;
     }
     kp = std::exp(x1);
   }

@@ -178,3 +178,20 @@ TEST(Hertz, ZhaiSpring) {
   EXPECT_EQ(wr::zhaiHertzForce(-1e-6, r, wr::ZhaiTread::Worn), 0.0);
   EXPECT_THROW(wr::zhaiHertzCoefficient(0, wr::ZhaiTread::Worn), std::invalid_argument);
 }
+
+TEST(Hertz, EccentricitySatisfiesTheHertzConditionForEveryRatio) {
+  // The eccentricity iteration starts from Greenwood's estimate; whatever the ratio (circle,
+  // near-circle, very flat), the Hertz condition B/A = ((a/b)²E − K)/(K − E) holds at the
+  // result to 1e-10 — an independent check of the root (Johnson, Contact Mechanics §4.2).
+  using namespace hstsim::wheel_rail;
+  for (double q : {1.0 + 1e-9, 1.001, 1.5, 3.0, 10.0, 100.0, 1e4}) {
+    const Curvatures c{1.0, q, 1.0, q};  // A = 1, B = q
+    const HertzContact h(c);
+    const ContactPatch p = h.fromForce(1e4);
+    const double ratio = p.b / p.a;  // minor/major (B > A: b is the minor axis)
+    const double m = 1.0 - ratio * ratio;
+    const EllipticIntegrals k = completeEllipticIntegrals(m);
+    const double lhs = m > 1e-12 ? (k.E / (ratio * ratio) - k.K) / (k.K - k.E) : 1.0;
+    EXPECT_NEAR(lhs, q, 1e-8 * q) << "q = " << q;
+  }
+}
