@@ -103,6 +103,18 @@ int main(int argc, char** argv) {
   wr_geometry->add_option("-o,--output", wr_geo.output, "HDF5 output file")->required();
   wr_geometry->add_option("--csv", wr_geo.csv, "Also write the Δr / contact-angle / roll curves as CSV");
   wr_geometry->add_flag("--json", wr_geo.json, "Summary as JSON");
+  app::WheelRailContactOptions wr_con;
+  auto* wr_contact = wheelrail->add_subcommand("contact", "Evaluate one wheelset state: patches, normal and creep forces");
+  addPair(wr_contact, wr_con.pair);
+  wr_contact->add_option("--y", wr_con.y, "Wheelset lateral displacement, m (+ to the left)");
+  wr_contact->add_option("--yaw", wr_con.yaw, "Wheelset yaw angle, rad");
+  wr_contact->add_option("--load", wr_con.load, "Vertical load per wheel, N");
+  wr_contact->add_option("--load-right", wr_con.load_right, "Vertical load of the right wheel if different, N");
+  wr_contact->add_option("--speed", wr_con.speed, "Rolling speed, m/s");
+  wr_contact->add_option("--mu", wr_con.friction, "Friction coefficient (Polach uses its own parameter set)");
+  wr_contact->add_option("--model", wr_con.model, "kalker, vermeulen-johnson, she, polach-dry, polach-wet, fastsim");
+  wr_contact->add_option("--grid", wr_con.grid, "FASTSIM grid n x n");
+  wr_contact->add_flag("--json", wr_con.json, "JSON output");
 
   auto* info = cli.add_subcommand("info", "Versions of hstsim and its dependencies");
 
@@ -157,6 +169,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*wr_geometry) return app::wheelRailGeometry(wr_geo);
+    if (*wr_contact) return app::wheelRailContact(wr_con);
     if (*info) {
       printInfo();
       return 0;

@@ -1,5 +1,6 @@
 #include "app/wheelrail_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 
 #include "coupling/wheel_rail/conicity.hpp"
 #include "coupling/wheel_rail/contact_geometry.hpp"
+#include "coupling/wheel_rail/wheelset_contact.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/io/results_file.hpp"
 
@@ -128,6 +130,72 @@ int wheelRailGeometry(const WheelRailGeometryOptions& o) {
     for (std::size_t i = 0; i < amplitudes.size(); ++i)
       if (!std::isnan(conicity[i])) std::printf(" %g mm: %.4f;", 1e3 * amplitudes[i], conicity[i]);
     std::printf("\nwritten: %s%s%s\n", o.output.c_str(), o.csv.empty() ? "" : ", ", o.csv.c_str());
+  }
+  return 0;
+}
+
+int wheelRailContact(const WheelRailContactOptions& o) {
+  if (!(o.load >= 0)) throw InputError("--load: must be >= 0 N");
+  if (!(o.speed >= 0)) throw InputError("--speed: must be >= 0 m/s");
+  if (!(o.friction >= 0 && o.friction <= 2)) throw InputError("--mu: must be in [0, 2]");
+  if (o.grid < 2 || o.grid > 200) throw InputError("--grid: must be in [2, 200]");
+  static const std::pair<const char*, wheel_rail::CreepModel> kModels[] = {
+      {"kalker", wheel_rail::CreepModel::KalkerLinear},      {"vermeulen-johnson", wheel_rail::CreepModel::VermeulenJohnson},
+      {"she", wheel_rail::CreepModel::ShenHedrickElkins},    {"polach-dry", wheel_rail::CreepModel::Polach},
+      {"polach-wet", wheel_rail::CreepModel::Polach},        {"fastsim", wheel_rail::CreepModel::Fastsim}};
+  const auto* m = std::find_if(std::begin(kModels), std::end(kModels), [&](const auto& e) { return o.model == e.first; });
+  if (m == std::end(kModels)) {
+    throw InputError("--model: expected one of kalker, vermeulen-johnson, she, polach-dry, polach-wet, fastsim; got '" + o.model + "'");
+  }
+  const wheel_rail::Material steel;
+  const wheel_rail::CreepForceModel creep(m->second, steel,
+                                          o.model == "polach-wet" ? wheel_rail::PolachParameters::wet() : wheel_rail::PolachParameters::dry(),
+                                          wheel_rail::FastsimOptions{o.grid, o.grid, wheel_rail::TractionBound::Parabolic});
+  const wheel_rail::ContactGeometry pair = makePair(o.pair);
+  const wheel_rail::WheelsetContact contact(pair, creep, steel);
+  wheel_rail::WheelsetKinematics kin;
+  kin.speed = o.speed;
+  const wheel_rail::WheelsetResult r = contact.evaluate(pair, o.y, o.yaw, kin, {o.load, o.load_right >= 0 ? o.load_right : o.load}, o.friction);
+
+  nlohmann::json j = {{"y_m", o.y}, {"yaw_rad", o.yaw}, {"speed_m_s", o.speed}, {"friction", o.friction}, {"model", o.model},
+                      {"valid", r.valid}, {"roll_rad", r.pose.roll}, {"z_m", r.pose.z}};
+  static const char* kSide[2] = {"left", "right"};
+  for (int s = 0; s < 2; ++s) {
+    const wheel_rail::WheelResult& w = r.wheel[s];
+    nlohmann::json wj = {{"side", kSide[s]}, {"vertical_load_N", w.verticalLoad}, {"force_N", w.force}, {"patches", nlohmann::json::array()}};
+    for (int i = 0; i < w.count; ++i) {
+      const wheel_rail::PointResult& p = w.points[i];
+      wj["patches"].push_back({{"y_rail_m", p.geometry.yRail},
+                               {"y_wheel_m", p.geometry.yWheel},
+                               {"contact_angle_rad", p.geometry.angle},
+                               {"rolling_radius_m", p.geometry.radius},
+                               {"semi_axis_a_m", p.patch.a},
+                               {"semi_axis_b_m", p.patch.b},
+                               {"normal_force_N", p.patch.normal_force},
+                               {"creepage", {p.creepage.xi, p.creepage.eta, p.creepage.phi}},
+                               {"fx_N", p.creep.fx},
+                               {"fy_N", p.creep.fy},
+                               {"mz_Nm", p.creep.mz},
+                               {"max_pressure_Pa", p.patch.max_pressure}});
+    }
+    j["wheels"].push_back(wj);
+  }
+  if (o.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("wheelset y = %.3f mm, yaw = %.3f mrad, V = %g m/s, mu = %g, %s; roll %.4f mrad%s\n", 1e3 * o.y, 1e3 * o.yaw,
+              o.speed, o.friction, o.model.c_str(), 1e3 * r.pose.roll, r.valid ? "" : " (no two-sided contact)");
+  std::printf("  wheel  patch  y_rail[mm]  angle[rad]  r[mm]    a[mm]   b[mm]   N[N]       Fx[N]      Fy[N]      Mz[Nm]    p0[MPa]\n");
+  for (int s = 0; s < 2; ++s) {
+    const wheel_rail::WheelResult& w = r.wheel[s];
+    if (w.count == 0) std::printf("  %-5s  lifted\n", kSide[s]);
+    for (int i = 0; i < w.count; ++i) {
+      const wheel_rail::PointResult& p = w.points[i];
+      std::printf("  %-5s  %5d  %10.3f  %10.5f  %7.2f  %6.3f  %6.3f  %9.1f  %9.1f  %9.1f  %9.3f  %8.1f\n", kSide[s], i + 1,
+                  1e3 * p.geometry.yRail, p.geometry.angle, 1e3 * p.geometry.radius, 1e3 * p.patch.a, 1e3 * p.patch.b,
+                  p.patch.normal_force, p.creep.fx, p.creep.fy, p.creep.mz, 1e-6 * p.patch.max_pressure);
+    }
   }
   return 0;
 }

@@ -21,6 +21,23 @@ struct WheelRailGeometryOptions {
   bool json = false;           // summary as JSON on stdout
 };
 
+struct WheelRailContactOptions {
+  WheelRailPairOptions pair;
+  double y = 0.0;             // m, wheelset lateral displacement (+ to the left)
+  double yaw = 0.0;           // rad
+  double load = 10e3;         // N, vertical load per wheel (left; and right unless load_right ≥ 0)
+  double load_right = -1.0;   // N
+  double speed = 2.0;         // m/s
+  double friction = 0.3;      // -
+  std::string model = "fastsim";  // kalker, vermeulen-johnson, she, polach-dry, polach-wet, fastsim
+  int grid = 20;              // FASTSIM grid n × n
+  bool json = false;
+};
+
+// Evaluates one wheelset state and prints per wheel and patch: position on the rail profile,
+// contact angle, rolling radius, semi-axes, normal force, Fx, Fy, Mz, max pressure.
+int wheelRailContact(const WheelRailContactOptions& options);
+
 // Writes the contact-geometry table, the Δr, contact-angle and roll-coefficient curves and the
 // equivalent conicity (EN 15302) for amplitudes 1–10 mm. Returns the exit code.
 int wheelRailGeometry(const WheelRailGeometryOptions& options);

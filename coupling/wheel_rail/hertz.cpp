@@ -33,8 +33,10 @@ Agm agm(double kp) {
   return {K, K * (1.0 - S), S};
 }
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("wheel_rail::HertzContact: " + what);
+// The message is built only on failure: evaluations in the time loop must not allocate.
+template <class Message>
+void require(bool ok, Message&& what) {
+  if (!ok) throw std::invalid_argument("wheel_rail::HertzContact: " + std::string(what()));
 }
 
 }  // namespace
@@ -59,8 +61,10 @@ EllipticIntegrals completeEllipticIntegrals(double m) {
 HertzContact::HertzContact(const Curvatures& c, const Material& material)
     : A_(0.5 * (c.wheel_rolling + c.rail_rolling)), B_(0.5 * (c.wheel_lateral + c.rail_lateral)) {
   material.validate();
-  require(A_ > 0.0 && std::isfinite(A_), "rolling curvature sum A must be positive, got " + std::to_string(A_) + " 1/m");
-  require(B_ > 0.0 && std::isfinite(B_), "lateral curvature sum B must be positive, got " + std::to_string(B_) + " 1/m");
+  require(A_ > 0.0 && std::isfinite(A_),
+          [&] { return "rolling curvature sum A must be positive, got " + std::to_string(A_) + " 1/m"; });
+  require(B_ > 0.0 && std::isfinite(B_),
+          [&] { return "lateral curvature sum B must be positive, got " + std::to_string(B_) + " 1/m"; });
 
   // The major semi-axis lies along the smaller curvature sum. With k' = minor/major the
   // Hertz condition is C_max/C_min = (m − S)/((1 − m)S) (Johnson, Contact Mechanics §4.2:
@@ -79,7 +83,7 @@ HertzContact::HertzContact(const Curvatures& c, const Material& material)
     const double lq = std::log(q);
     const auto f = [&](double x) { return std::log(ratio(std::exp(x))) - lq; };  // decreasing in x
     double lo = std::log(1e-12), hi = 0.0;
-    require(f(lo) >= 0.0, "curvature ratio too large: " + std::to_string(q));
+    require(f(lo) >= 0.0, [&] { return "curvature ratio too large: " + std::to_string(q); });
     const auto narrow = [&](double x, double fx) { (fx > 0.0 ? lo : hi) = x; };
     double x0 = std::clamp(-2.0 / 3.0 * lq, lo, hi), f0 = f(x0);
     narrow(x0, f0);
@@ -112,7 +116,7 @@ HertzContact::HertzContact(const Curvatures& c, const Material& material)
 
 ContactPatch HertzContact::fromForce(double normal_force) const {
   require(normal_force >= 0.0 && std::isfinite(normal_force),
-          "normal force must be finite and non-negative, got " + std::to_string(normal_force) + " N");
+          [&] { return "normal force must be finite and non-negative, got " + std::to_string(normal_force) + " N"; });
   if (normal_force == 0.0) return {};
   const double c = std::cbrt(normal_force);
   ContactPatch p{a_coef_ * c, b_coef_ * c, normal_force, delta_coef_ * c * c, 0.0};
@@ -121,7 +125,7 @@ ContactPatch HertzContact::fromForce(double normal_force) const {
 }
 
 ContactPatch HertzContact::fromPenetration(double penetration) const {
-  require(std::isfinite(penetration), "penetration must be finite");
+  require(std::isfinite(penetration), [] { return "penetration must be finite"; });
   if (penetration <= 0.0) return {};
   ContactPatch p = fromForce(stiffness_ * std::pow(penetration, 1.5));
   p.penetration = penetration;

@@ -14,6 +14,8 @@
 #include "hstsim/io/checkpoint_store.hpp"
 #include "hstsim/io/results_file.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -247,4 +249,27 @@ TEST(Cli, WheelRailGeometryWritesTablesAndRejectsBadProfiles) {
   EXPECT_EQ(b.code, 1);
   EXPECT_NE(b.err.find("no_such.prw"), std::string::npos) << b.err;
   EXPECT_FALSE(fs::exists(bad));
+}
+
+TEST(Cli, WheelRailContactEvaluatesOneWheelsetState) {
+  const std::string data = std::string(HSTSIM_SOURCE_DIR) + "/tests/wheel_rail_geometry/data/";
+  const std::string pair = "--wheel '" + data + "MBench_S1002_v3.prw' --rail '" + data + "MBench_UIC60_v3.prr'";
+  const Result r = runHstsim("wheelrail contact " + pair + " --y 0 --load 10000 --model fastsim --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["wheels"].size(), 2u);
+  // A centred symmetric wheelset: both wheels carry the same vertical force (the command
+  // reports what the wheelset library computes; equilibrium to 1e-9 is tested there), and
+  // each patch lists the quantities the issue names.
+  const double fz_left = j["wheels"][0]["force_N"][2], fz_right = j["wheels"][1]["force_N"][2];
+  EXPECT_NEAR(fz_left, fz_right, 1e-6 * fz_left);
+  for (const char* key : {"y_rail_m", "contact_angle_rad", "rolling_radius_m", "semi_axis_a_m", "semi_axis_b_m",
+                          "normal_force_N", "fx_N", "fy_N", "mz_Nm", "max_pressure_Pa"})
+    EXPECT_TRUE(j["wheels"][0]["patches"][0].contains(key)) << key;
+  const Result text = runHstsim("wheelrail contact " + pair + " --y 0.007 --yaw 0.0168");
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("p0[MPa]"), std::string::npos);
+  const Result bad = runHstsim("wheelrail contact " + pair + " --model kalkr");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--model"), std::string::npos) << bad.err;
 }

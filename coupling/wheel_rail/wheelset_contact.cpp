@@ -1,0 +1,173 @@
+#include "coupling/wheel_rail/wheelset_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace hstsim::wheel_rail {
+namespace {
+
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec3 scale(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
+
+Curvatures curvaturesOf(const ContactPoint& p) {
+  return {p.curvWheelRolling, p.curvWheelLateral, p.curvRailRolling, p.curvRailLateral};
+}
+
+// Normal contact of one wheel with prescribed vertical load Q (see the header): finds the
+// vertical approach δ_w with Σ N_i(δ_w) cosδ_i = Q, N_i = k_i ((δ_w − g_i) cosδ_i)^1.5, and fills
+// the patches. f(δ_w) = Σ N_i cosδ_i is increasing and convex in δ_w, so Newton started to the
+// right of the root (where f ≥ Q) moves monotonically down onto it; it is kept inside the
+// bracket [lo, hi] anyway, with bisection as the fallback, against rounding near the kinks g_i.
+void loadWheel(const WheelContact& contact, double Q, const Material& material, WheelResult& w) {
+  const int n = contact.count;
+  // The patch shape (the costly part of Hertz) is solved once per point, not per iteration.
+  const HertzContact h0(curvaturesOf(contact.points[0]), material);
+  std::optional<HertzContact> h1;
+  if (n > 1) h1.emplace(curvaturesOf(contact.points[1]), material);
+  const auto hertz = [&](int i) -> const HertzContact& { return i == 0 ? h0 : *h1; };
+  std::array<double, 2> g{}, c{};
+  for (int i = 0; i < n; ++i) {
+    g[i] = -contact.points[i].penetration;
+    c[i] = std::cos(contact.points[i].angle);
+    // A contact normal at or beyond the horizontal cannot carry vertical load; the geometry never
+    // reports one (z(y) profiles), so this is a guard, not a case.
+    if (!(c[i] > 0.0)) throw std::invalid_argument("WheelsetContact: contact angle beyond ±90°");
+  }
+  auto total = [&](double d, double* slope) {
+    double f = 0.0, df = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double dn = (d - g[i]) * c[i];
+      if (dn <= 0.0) continue;
+      const double N = hertz(i).fromPenetration(dn).normal_force;
+      f += N * c[i];
+      df += 1.5 * N / dn * c[i] * c[i];
+    }
+    if (slope) *slope = df;
+    return f;
+  };
+  // Bracket: at the smallest gap nothing is loaded (f = 0 < Q); with point 0 alone carrying Q
+  // (N cosδ = Q) the total is ≥ Q.
+  const int i0 = (n > 1 && g[1] < g[0]) ? 1 : 0;
+  double lo = g[i0];
+  double hi = g[i0] + std::pow(Q / (c[i0] * hertz(i0).stiffness()), 2.0 / 3.0) / c[i0];
+  double d = hi;
+  for (int it = 0; it < 200; ++it) {
+    double df = 0.0;
+    const double f = total(d, &df) - Q;
+    if (std::abs(f) <= 1e-13 * Q) break;
+    (f > 0.0 ? hi : lo) = d;
+    double next = df > 0.0 ? d - f / df : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo <= 1e-15 * std::abs(hi)) break;
+    d = next;
+  }
+  w.approach = d;
+  w.count = n;
+  for (int i = 0; i < n; ++i) {
+    PointResult& p = w.points[i];
+    p.gap = g[i];
+    p.normalPenetration = (d - g[i]) * c[i];
+    p.patch = hertz(i).fromPenetration(p.normalPenetration);
+  }
+}
+
+}  // namespace
+
+WheelsetContact::WheelsetContact(double wheelOffset, double nominalRadius, const CreepForceModel& model,
+                                 const Material& material)
+    : wheelOffset_(wheelOffset), nominalRadius_(nominalRadius), model_(model), material_(material) {
+  if (!(wheelOffset > 0.0) || !(nominalRadius > 0.0))
+    throw std::invalid_argument("WheelsetContact: wheel offset and nominal radius must be positive");
+  material_.validate();
+}
+
+WheelsetContact::WheelsetContact(const ContactGeometry& geometry, const CreepForceModel& model,
+                                 const Material& material)
+    : WheelsetContact(geometry.wheelOffset(), geometry.geometry().nominalRadius, model, material) {}
+
+WheelsetResult WheelsetContact::evaluate(const ContactGeometry& geometry, double y, double yaw,
+                                         const WheelsetKinematics& kinematics,
+                                         const std::array<double, 2>& verticalLoad, double friction) const {
+  return evaluate(geometry.solve(y, yaw), kinematics, verticalLoad, friction);
+}
+
+WheelsetResult WheelsetContact::evaluate(const ContactTable& table, double y, const WheelsetKinematics& kinematics,
+                                         const std::array<double, 2>& verticalLoad, double friction) const {
+  const ContactState s = table.lookup(y);
+  if (!s.valid) {  // clamped to the table's end: geometry of another y, so no forces
+    WheelsetResult r;
+    r.pose = s.pose;
+    return r;
+  }
+  return evaluate(s, kinematics, verticalLoad, friction);
+}
+
+WheelsetResult WheelsetContact::evaluate(const ContactState& rigid, const WheelsetKinematics& k,
+                                         const std::array<double, 2>& verticalLoad, double friction) const {
+  for (const double Q : verticalLoad)
+    if (!(Q >= 0.0) || !std::isfinite(Q))
+      throw std::invalid_argument("WheelsetContact: vertical load must be finite and ≥ 0, got " + std::to_string(Q));
+  if (!(k.speed >= 0.0) || !std::isfinite(k.speed))
+    throw std::invalid_argument("WheelsetContact: speed must be finite and ≥ 0");
+
+  WheelsetResult r;
+  r.pose = rigid.pose;
+  r.valid = rigid.valid;
+  // Each wheel with contact points is loaded, also when the other has none (a state from
+  // ContactGeometry::evaluate at a chosen pose); a failed solve() has no points at all.
+
+  const WheelsetPose& q = rigid.pose;
+  const double cf = std::cos(q.roll), sf = std::sin(q.roll), cy = std::cos(q.yaw), sy = std::sin(q.yaw);
+  // Columns of R = Rx(φ) Rz(ψ), exactly as in ContactGeometry::frame().
+  const Vec3 ax{cy, cf * sy, sf * sy}, ay{-sy, cf * cy, sf * cy}, az{0.0, -sf, cf};
+  const double V = k.speed;
+  const double Omega = k.spinVelocity < 0.0 ? V / nominalRadius_ : k.spinVelocity;
+  // Angular velocity of R(t) = Rx(φ(t)) Rz(ψ(t)) plus the spin about the (rotated) axle.
+  const Vec3 omega = add(add(scale(k.rollRate, {1.0, 0.0, 0.0}), scale(k.yawRate, az)), scale(Omega, ay));
+  const Vec3 vC{V, k.lateralVelocity, k.verticalVelocity};
+
+  for (int side = 0; side < 2; ++side) {
+    const WheelContact& contact = rigid.wheel[side];
+    WheelResult& w = r.wheel[side];
+    w.verticalLoad = verticalLoad[side];
+    if (contact.count == 0 || verticalLoad[side] == 0.0) continue;  // lifted or unloaded: zeros
+    const double sigma = side == 0 ? 1.0 : -1.0;
+    loadWheel(contact, verticalLoad[side], material_, w);
+    for (int i = 0; i < w.count; ++i) {
+      PointResult& p = w.points[i];
+      const ContactPoint& g = contact.points[i];
+      p.geometry = g;
+      // Wheel point in wheelset axes: (r sinθ, σ(b_w + y_w), −r cosθ). ContactPoint::x is its
+      // track-frame x = cosψ·r sinθ (the z axis has no x component), which gives θ.
+      const double st = std::clamp(g.x / (g.radius * cy), -1.0, 1.0), ct = std::sqrt(1.0 - st * st);
+      const double px = g.radius * st, py = sigma * (wheelOffset_ + g.yWheel), pz = -g.radius * ct;
+      p.position = add(add(scale(px, ax), scale(py, ay)), scale(pz, az));
+      const double sd = std::sin(g.angle), cd = std::cos(g.angle);
+      p.n = {0.0, -sigma * sd, cd};
+      const Vec3 x{1.0, 0.0, 0.0};
+      const Vec3 t = add(x, scale(-dot(x, p.n), p.n));
+      p.tx = scale(1.0 / std::sqrt(dot(t, t)), t);
+      p.ty = cross(p.n, p.tx);
+      p.slipVelocity = add(vC, cross(omega, p.position));
+      if (V > 0.0)  // at standstill the creepages are undefined and the rolling-contact theories do not apply
+        p.creepage = {dot(p.slipVelocity, p.tx) / V, dot(p.slipVelocity, p.ty) / V, dot(omega, p.n) / V};
+      if (p.patch.normal_force > 0.0) p.creep = model_.evaluate(p.patch, p.creepage, friction, V);
+      p.force = add(add(scale(p.creep.fx, p.tx), scale(p.creep.fy, p.ty)), scale(p.patch.normal_force, p.n));
+      p.moment = add(cross(p.position, p.force), scale(p.creep.mz, p.n));
+      w.force = add(w.force, p.force);
+      w.moment = add(w.moment, p.moment);
+    }
+    r.force = add(r.force, w.force);
+    r.moment = add(r.moment, w.moment);
+  }
+  return r;
+}
+
+}  // namespace hstsim::wheel_rail
