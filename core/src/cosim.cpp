@@ -47,6 +47,7 @@ void Scheduler::add(Coupling& c) { couplings_.push_back(&c); }
 
 void Scheduler::initialize() {
   before_.assign(components_.size(), {});
+  errors_.assign(components_.size(), nullptr);
   for (Coupling* c : couplings_) {
     std::size_t first = components_.size();
     for (const Component* t : c->targets()) {
@@ -110,7 +111,7 @@ void Scheduler::step() {
     for (Coupling* c : couplings_)
       if (due(*c)) c->exchange(t);
     const int n = static_cast<int>(components_.size());
-    std::vector<std::exception_ptr> errors(components_.size());
+    std::vector<std::exception_ptr>& errors = errors_;  // sized once in initialize(): no allocation per step
 #pragma omp parallel for schedule(static) num_threads(settings_.threads) if (settings_.threads > 1)
     for (int i = 0; i < n; ++i) {
       try {
@@ -119,8 +120,13 @@ void Scheduler::step() {
         errors[i] = std::current_exception();
       }
     }
-    for (auto& e : errors)
-      if (e) std::rethrow_exception(e);
+    for (auto& e : errors) {
+      if (e) {
+        const std::exception_ptr first = e;
+        std::fill(errors.begin(), errors.end(), nullptr);
+        std::rethrow_exception(first);
+      }
+    }
   }
   ++step_;
 }

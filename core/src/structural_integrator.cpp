@@ -160,6 +160,14 @@ int factorise(StructuralIntegrator::Impl& im) {
   return SUNLS_SUCCESS;
 }
 
+// The model's tangents Kt, Ct at y = [q; v], into their fixed patterns.
+void evaluateTangents(StructuralIntegrator::Impl& im, double t, const double* y) {
+  Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
+  std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
+  std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
+  im.system->internalTangent(t, q, v, im.kt, im.ct);
+}
+
 // IDA (matrix-based): its Jacobian callback has just recorded cj and the tangents.
 int schurSetup(SUNLinearSolver ls, SUNMatrix) { return factorise(*static_cast<StructuralIntegrator::Impl*>(ls->content)); }
 
@@ -168,13 +176,7 @@ int idaJacobian(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector, N_Vector, 
                 N_Vector, N_Vector) {
   auto& im = *static_cast<StructuralIntegrator::Impl*>(user);
   im.cj = cj;
-  if (im.system->hasInternalForce()) {
-    const double* y = N_VGetArrayPointer(yy);
-    Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
-    std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
-    std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
-    im.system->internalTangent(t, q, v, im.kt, im.ct);
-  }
+  if (im.system->hasInternalForce()) evaluateTangents(im, t, N_VGetArrayPointer(yy));
   return 0;
 }
 
@@ -195,11 +197,7 @@ int arkRefresh(StructuralIntegrator::Impl& im) {
     double t = 0;
     ARKStepGetCurrentState(im.ark, &ycur);
     ARKStepGetCurrentTime(im.ark, &t);
-    const double* y = N_VGetArrayPointer(ycur);
-    Eigen::Map<const Vector> q(y, im.n), v(y + im.n, im.n);
-    std::fill(im.kt.valuePtr(), im.kt.valuePtr() + im.kt.nonZeros(), 0.0);
-    std::fill(im.ct.valuePtr(), im.ct.valuePtr() + im.ct.nonZeros(), 0.0);
-    im.system->internalTangent(t, q, v, im.kt, im.ct);
+    evaluateTangents(im, t, N_VGetArrayPointer(ycur));
   }
   return factorise(im);
 }

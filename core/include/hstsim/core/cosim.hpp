@@ -6,6 +6,7 @@
 // Time is kept as an integer count of base macro steps, t = t0 + k·H, so that a run and a
 // run restarted from a checkpoint compute exactly the same instants.
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -138,6 +139,7 @@ class Scheduler {
   std::vector<Coupling*> couplings_;
   // Gauss–Seidel: the couplings exchanged just before component i advances.
   std::vector<std::vector<Coupling*>> before_;
+  std::vector<std::exception_ptr> errors_;  // Jacobi: one slot per component for exceptions thrown in parallel
   std::int64_t step_ = 0;
   std::int64_t segment_started_ = -1;
   bool initialized_ = false;
