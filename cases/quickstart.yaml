@@ -33,9 +33,10 @@ bridge:
     ratio: 0.02
     frequencies: [5.7, 22.9]     # Hz: first two vertical modes of a span
   integrator:
-    # Fixed-step SDIRK2 (ARKODE): the matrix is factorised once for the whole run. Against
-    # adaptive BDF (IDA, rtol 1e-6, 1 ms) the key results agree within 0.3 %
-    # (docs/validation.md); switch to method: bdf for error-controlled steps.
+    # Fixed-step ESDIRK3 (ARKODE, the default table): the matrix is factorised once for the
+    # whole run. Against adaptive BDF (IDA, rtol 1e-7, 1 ms): max deflection +0.09 %, bearing
+    # force -0.1 %, 30 Hz deck acceleration -0.8 % (docs/validation.md); use method: bdf for
+    # error-controlled steps.
     method: sdirk
     max_step: 2.0e-3             # s, the fixed step
     rtol: 1.0e-6

@@ -21,7 +21,7 @@
 namespace hstsim {
 
 // bdf: IDA, variable order and step with error control (accuracy-critical and validation
-// runs). sdirk: ARKODE ARKStep, fixed-step L-stable SDIRK of order 2 (the effective-stiffness
+// runs). sdirk: ARKODE ARKStep, fixed-step L-stable DIRK (the effective-stiffness
 // approach of structural dynamics: for a linear model the matrix is factorised once).
 enum class IntegrationMethod { kBdf, kSdirk };
 // Butcher tables for the fixed-step method, all L-stable with one diagonal coefficient (one
@@ -123,7 +123,7 @@ template <class V>
 void IntegratorSettings::visit(V& v) {
   namespace s = schema;
   v.choice("method", method, {{"bdf", IntegrationMethod::kBdf}, {"sdirk", IntegrationMethod::kSdirk}},
-           {"-", "bdf: SUNDIALS IDA, adaptive BDF with error control; sdirk: SUNDIALS ARKODE, fixed-step L-stable SDIRK2"});
+           {"-", "bdf: SUNDIALS IDA, adaptive BDF with error control; sdirk: SUNDIALS ARKODE, fixed-step L-stable DIRK (see table)"});
   v.choice("table", table, {{"sdirk2", DirkTable::kSdirk2}, {"trbdf2", DirkTable::kTrBdf2}, {"esdirk3", DirkTable::kEsdirk3}},
            {"-", "sdirk only: the L-stable DIRK table (sdirk2: order 2, 2 stages; trbdf2: order 2, 3 stages; esdirk3: order 3, 4 stages)"});
   v.optional("rtol", rtol, {"-", "IDA relative tolerance"}, s::Range{0.0, 1e-2, true, false});
