@@ -146,3 +146,21 @@ TEST(ViaductModel, BearingsLowerTheFirstFrequencyWithinDunkerleysBound) {
   EXPECT_LT(fe, fp);
   EXPECT_GE(fe, dunkerley);
 }
+
+TEST(ViaductModel, BearingsCarryTheWholeLoadOnEveryPierModel) {
+  // Static equilibrium of the girders: whatever the piers are (rigid, frame elements, springs
+  // with a top mass), the bearing pairs deliver exactly the applied vertical load to them.
+  for (PierModel p : {PierModel::kRigid, PierModel::kBeam, PierModel::kSpring}) {
+    ViaductConfig c = base({32, 32, 32});
+    c.piers.model = p;
+    ViaductModel m(c);
+    for (double x : {10.0, 32.0, 47.5, 80.0}) {
+      const double P = 1.4e5;
+      const Vector q = staticSolve(m, pointLoad(m, x, -P));
+      const Vector zero = Vector::Zero(m.dofCount());
+      double sum = 0;
+      for (std::size_t b = 0; b < m.bearingCount(); ++b) sum += m.bearingVerticalForce(b, q, zero);
+      EXPECT_NEAR(sum, P, 1e-7 * P) << "pier model " << static_cast<int>(p) << ", x = " << x;
+    }
+  }
+}
