@@ -14,7 +14,8 @@ Car::Car(std::string name, const CarModel& model, const line::Alignment& alignme
          double start, double speed, const CarIntegratorSettings& settings, double deceleration, double irregularity_ramp)
     : name_(std::move(name)), model_(model), alignment_(alignment), irregularity_(irregularity), start_(start), speed_(speed),
       deceleration_(deceleration), ramp_(irregularity_ramp),
-      settings_(settings), rail_input_(2 * model.wheelsets().size()), ws_(model.makeWorkspace()) {
+      settings_(settings), rail_input_(2 * model.wheelsets().size()), external_(static_cast<std::size_t>(model.bodyCount()), BodyLoad{}),
+      ws_(model.makeWorkspace()) {
   if (!(speed > 0)) throw InputError(name_ + ": speed must be > 0");
   if (!(deceleration >= 0)) throw InputError(name_ + ": deceleration must be >= 0");
   if (!(irregularity_ramp >= 0)) throw InputError(name_ + ": irregularity_ramp must be >= 0");
@@ -49,11 +50,16 @@ void Car::rampAt(double t, double& f, double& df) const {
 }
 
 void Car::evaluateAt(double t, const double* q, const double* v, const double* z, double* a, double* zdot) const {
+  evaluate(t, q, v, z, external_.data(), a, zdot);
+}
+
+void Car::evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, double* a, double* zdot) const {
   try {
     if (!(speedAt(t) > 0)) throw std::runtime_error("the car has come to a stop (speed " + std::to_string(speedAt(t)) + " m/s)");
     double f, df;
     rampAt(t, f, df);
-    model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), -deceleration_, rail_input_.data(), q, v, z, a, zdot, ws_, f, df);
+    model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), -deceleration_, rail_input_.data(), q, v, z, a, zdot, ws_, f, df,
+                    external);
   } catch (const SolverError&) {
     throw;
   } catch (const std::exception& e) {
@@ -67,7 +73,7 @@ void Car::rhs(double t, const double* y, double* ydot) const {
   double f, df;
   rampAt(t, f, df);
   model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), -deceleration_, rail_input_.data(), y, y + n, y + 2 * n, ydot + n,
-                  ydot + 2 * n, ws_, f, df);
+                  ydot + 2 * n, ws_, f, df, external_.data());
 }
 
 void Car::initialize(double t0) {
@@ -85,7 +91,13 @@ void Car::beginSegment(double t) {
   if (ode_) ode_->restart(t);
 }
 
-void Car::zhaiStep(double dt) {
+void Car::zhaiStep(double t_new) {
+  predictStep(t_new);
+  finishStep();
+}
+
+void Car::predictStep(double t_new) {
+  const double dt = settings_.step;  // t_new − t_ up to the round-off of t (advanceTo checks the macro step)
   // ψ = φ = ½, and 0 on the first step (no A_{n−1} yet).
   const double psi = has_previous_ ? 0.5 : 0.0, phi = psi, dt2 = dt * dt;
   const Index n = q_.size();
@@ -101,7 +113,10 @@ void Car::zhaiStep(double dt) {
     zdot_prev_(i) = zn;
   }
   has_previous_ = true;
-  t_ += dt;
+  t_ = t_new;
+}
+
+void Car::finishStep() {
   evaluateAt(t_, q_.data(), v_.data(), z_.data(), a_.data(), zdot_.data());
   ++steps_;
 }
@@ -127,10 +142,8 @@ void Car::advanceTo(double t_end) {
   if (steps < 1 || std::abs(steps * settings_.step - span) > 1e-9 * std::max(span, 1e-12))
     throw SolverError(name_, t_, 0, "the macro step is not a multiple of the vehicle's zhai step");
   const double t0 = t_;
-  for (long k = 1; k <= steps; ++k) {
-    zhaiStep(settings_.step);
-    t_ = k == steps ? t_end : t0 + static_cast<double>(k) * settings_.step;  // no drift from repeated addition
-  }
+  for (long k = 1; k <= steps; ++k)
+    zhaiStep(k == steps ? t_end : t0 + static_cast<double>(k) * settings_.step);  // no drift from repeated addition
 }
 
 void Car::saveState(StateArchive& a, const std::string& p) const {
@@ -141,6 +154,9 @@ void Car::saveState(StateArchive& a, const std::string& p) const {
   std::vector<double> rails;
   for (const auto& r : rail_input_) rails.insert(rails.end(), {r.lateral, r.vertical, r.lateral_velocity, r.vertical_velocity});
   a.putReals(p + "rail_input", rails);
+  std::vector<double> loads;
+  for (const auto& l : external_) loads.insert(loads.end(), l.begin(), l.end());
+  a.putReals(p + "external_load", loads);
 }
 
 void Car::loadState(const StateArchive& a, const std::string& p) {
@@ -154,6 +170,9 @@ void Car::loadState(const StateArchive& a, const std::string& p) {
   const auto& rails = a.reals(p + "rail_input", static_cast<std::int64_t>(4 * rail_input_.size()));
   for (std::size_t i = 0; i < rail_input_.size(); ++i)
     rail_input_[i] = {rails[4 * i], rails[4 * i + 1], rails[4 * i + 2], rails[4 * i + 3]};
+  const auto& loads = a.reals(p + "external_load", static_cast<std::int64_t>(6 * external_.size()));
+  for (std::size_t i = 0; i < external_.size(); ++i)
+    for (std::size_t k = 0; k < 6; ++k) external_[i][k] = loads[6 * i + k];
   evaluateAt(t_, q_.data(), v_.data(), z_.data(), a_.data(), zdot_.data());
   if (ode_) {
     y_ << q_, v_, z_;

@@ -68,11 +68,26 @@ class Car final : private FirstOrderSystem {
   // Rail motion under each wheel (2 per wheelset: left, right), added to the irregularity; held
   // over a step. Zero on rigid track.
   std::span<RailMotion> railInput() { return rail_input_; }
+  // Loads from outside the car on each body (a train's car-end connections), held over a step
+  // like the rail motion; zero for a car on its own.
+  std::span<BodyLoad> externalLoad() { return external_; }
 
   void setInitialState(const Vector& q, const Vector& v);  // default zero: the static equilibrium on straight track
   void initialize(double t0);
   void beginSegment(double t);
   void advanceTo(double t_end);  // throws SolverError naming the car and the time
+  // zhai: one step in two halves, for a train whose cars exchange car-end loads within the step.
+  // Zhai's new displacements and velocities depend on the car's own step-start state only, so
+  // every car predicts first (predictStep, to the new time t_new); the car-end loads are then
+  // computed from all new states (externalLoad) and each car finishes the step by evaluating
+  // its accelerations there (finishStep). advanceTo is the two halves back to back.
+  void predictStep(double t_new);
+  void finishStep();
+  // The equations of motion of this car at (t, q, v, z) with its current inputs (rail motion,
+  // external loads) into a and zdot; the workspace holds the evaluation. Throws SolverError.
+  void evaluate(double t, const double* q, const double* v, const double* z, double* a, double* zdot) const { evaluateAt(t, q, v, z, a, zdot); }
+  void evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, double* a, double* zdot) const;
+  const CarIntegratorSettings& settings() const { return settings_; }
 
   double time() const { return t_; }
   const Vector& q() const { return q_; }
@@ -90,7 +105,7 @@ class Car final : private FirstOrderSystem {
   Index size() const override { return 2 * model_.dofCount() + model_.internalCount(); }
   void rhs(double t, const double* y, double* ydot) const override;
   void evaluateAt(double t, const double* q, const double* v, const double* z, double* a, double* zdot) const;
-  void zhaiStep(double dt);
+  void zhaiStep(double t_new);
   void pullState();  // bdf: state vector → q, v, z; re-evaluates a and the workspace
 
   std::string name_;
@@ -101,6 +116,7 @@ class Car final : private FirstOrderSystem {
   void rampAt(double t, double& f, double& df) const;
   CarIntegratorSettings settings_;
   std::vector<RailMotion> rail_input_;
+  std::vector<BodyLoad> external_;
   double t_ = 0;
   Vector q_, v_, z_, a_, zdot_, a_prev_, zdot_prev_;
   bool has_previous_ = false;

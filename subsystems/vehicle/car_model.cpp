@@ -212,7 +212,7 @@ CarWorkspace CarModel::makeWorkspace() const {
 
 void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrregularity* irregularity, double chainage, double V,
                         double dV, const RailMotion* rail_input, const double* q, const double* v, const double* z, double* a, double* zdot,
-                        CarWorkspace& ws, double f, double df) const {
+                        CarWorkspace& ws, double f, double df, const BodyLoad* external) const {
   const int n = bodyCount();
   // Frames of every body and their placement relative to the carbody's frame.
   Mat3 Ac{};
@@ -262,6 +262,7 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
   }
 
   for (auto& l : ws.suspension_load) l.fill(0.0);
+  ws.holding_force = 0.0;
   auto translation = [&](int i) { return Vec3{q[6 * i], q[6 * i + 1], q[6 * i + 2]}; };
   auto rateT = [&](int i) { return Vec3{v[6 * i], v[6 * i + 1], v[6 * i + 2]}; };
   // Rotation the attachments see (a wheelset's axleboxes do not spin).
@@ -331,6 +332,10 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     applyForce(e.lower, e.p_lower, scale(-1.0, F));
   }
 
+  if (external)
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < 6; ++k) ws.suspension_load[i][k] += external[i][k];
+
   // Wheel–rail contact of every wheelset in its own frame.
   for (std::size_t w = 0; w < wheelsets_.size(); ++w) {
     const int i = wheelsets_[w];
@@ -379,7 +384,7 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     for (int k = 0; k < 3; ++k) a[6 * i + 3 + k] = (moment[k] - gyro[k]) / b.inertia[k] - F.domega[k];
     // The spin DOF is relative to V/r0, whose rate is dV/r0.
     if (b.wheelset) a[6 * i + 4] = options_.wheelset_spin ? a[6 * i + 4] - dV / contact_.rollingRadius() : 0.0;
-    if (i == d_.carbody && d_.bodies.size() > 1) {
+    if (i == d_.carbody && d_.bodies.size() > 1 && options_.hold_carbody_longitudinal) {
       ws.holding_force = -b.mass * a[6 * i];
       a[6 * i] = 0.0;
     }

@@ -90,7 +90,15 @@ struct CarOptions {
   // creep moments (free-rolling wheels). false: locked at Ω = V/r0, so a net longitudinal creep
   // (e.g. the mean rolling radius of a wheelset shifted on a curve) acts as traction or braking.
   bool wheelset_spin = true;
+  // true: the carbody's longitudinal DOF is held at the prescribed speed (one car on its own).
+  // false: it is free, driven by the forces on the carbody — in a train, the car-end
+  // connections to its neighbours (subsystems/train), where one car is held.
+  bool hold_carbody_longitudinal = true;
 };
+
+// Load on one body from outside the car (the car-end connections of a train): force (3) and
+// moment about the CoG (3), in the body's own frame axes.
+using BodyLoad = std::array<double, 6>;
 
 // Per-car evaluation results and scratch (no allocation after construction).
 struct CarWorkspace {
@@ -102,11 +110,11 @@ struct CarWorkspace {
     std::array<std::array<double, 3>, 3> rotation{};  // frame axes in the plan/elevation system (columns)
   };
   std::vector<Frame> frames;
-  std::vector<std::array<double, 6>> suspension_load;  // per body: force (3) and moment (3) from the suspension, own axes
+  std::vector<std::array<double, 6>> suspension_load;  // per body: force (3) and moment (3) from the suspension and the external loads, own axes
   std::vector<WheelsetForces> contact;                 // per wheelset
   std::vector<WheelsetMotion> motion;                  // per wheelset (as handed to the contact)
   std::vector<double> element_force;                   // per element: force along its axis (1-D), vertical (spring_damper, air_spring) or moment (anti_roll_bar)
-  double holding_force = 0;                            // N: longitudinal force holding the carbody at the prescribed speed
+  double holding_force = 0;                            // N: longitudinal force holding the carbody at the prescribed speed (0 when free)
 };
 
 class CarModel {
@@ -129,10 +137,12 @@ class CarModel {
   // the frames' tangential acceleration; 0 at constant speed), from q, v (dofCount) and z.
   // rail_input: 2 per wheelset (left, right), added to the irregularity (flexible track; zeros on
   // rigid track). irregularity may be null; it is scaled by irregularity_scale (its fade-in,
-  // with the slope d(scale)/ds along the line). Throws std::runtime_error from the contact.
+  // with the slope d(scale)/ds along the line). external: null or one load per body, added to
+  // the suspension's. Throws std::runtime_error from the contact.
   void evaluate(const line::Alignment& alignment, const line::TrackIrregularity* irregularity, double chainage, double speed,
                 double acceleration, const RailMotion* rail_input, const double* q, const double* v, const double* z, double* a, double* zdot,
-                CarWorkspace& ws, double irregularity_scale = 1.0, double irregularity_scale_slope = 0.0) const;
+                CarWorkspace& ws, double irregularity_scale = 1.0, double irregularity_scale_slope = 0.0,
+                const BodyLoad* external = nullptr) const;
 
  private:
   void computeStatics();
