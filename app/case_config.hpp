@@ -18,6 +18,7 @@
 #include "subsystems/ground_motion/ground_motion.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
+#include "subsystems/train/multibody_train.hpp"
 #include "subsystems/line/alignment.hpp"
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/moving_loads/moving_sprung_masses.hpp"
@@ -207,6 +208,7 @@ struct CaseConfig {
   std::optional<train::LongitudinalTrainConfig> longitudinal_train;
   std::optional<LineConfig> line;
   std::optional<vehicle::VehicleConfig> vehicle;
+  std::optional<train::MultibodyTrainConfig> multibody_train;
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
@@ -229,6 +231,8 @@ struct CaseConfig {
                       {"", "Longitudinal train dynamics: cars, car-end connections, traction/braking, car-by-car (cyclic-variable) integration"});
     v.optionalSection("line", line, {"", "Line geometry and track irregularities for the vehicle"});
     v.optionalSection("vehicle", vehicle, {"", "Multibody vehicle (one car at constant speed, rigid track); needs line and wheel_rail"});
+    v.optionalSection("multibody_train", multibody_train,
+                      {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
@@ -272,10 +276,26 @@ struct CaseConfig {
               "checkpoint.segment must be a multiple of track.substructure_interval macro steps");
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
-    v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value(), "case",
-            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail and/or longitudinal_train");
-    v.check(vehicle.has_value() == wheel_rail.has_value() && (!vehicle || line.has_value()), "vehicle",
-            "vehicle, wheel_rail and line come together (the car runs on the line through its wheel-rail contact)");
+    v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||
+                multibody_train.has_value(), "case",
+            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail and/or longitudinal_train");
+    v.check(!(vehicle && multibody_train), "multibody_train", "give either vehicle (one car) or multibody_train, not both");
+    v.check((vehicle.has_value() || multibody_train.has_value()) == wheel_rail.has_value() && (!(vehicle || multibody_train) || line.has_value()), "vehicle",
+            "vehicle (or multibody_train), wheel_rail and line come together (the cars run on the line through their wheel-rail contact)");
+    if (multibody_train && wheel_rail) {
+      bool radius = true;
+      for (const auto& ct : multibody_train->car_types) radius = radius && std::abs(ct.wheelset.height - wheel_rail->nominal_radius) <= 1e-3;
+      v.check(radius, "multibody_train.car_types", "every car type's wheelset.height (the axle height) must equal wheel_rail.nominal_radius within 1 mm");
+    }
+    if (multibody_train && line && line->irregularity) {
+      const auto& mt = *multibody_train;
+      double half = 0;
+      for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
+      const double s0 = mt.start - mt.car_spacing * static_cast<double>(mt.formation.size() - 1) + mt.speed * simulation.start_time - half;
+      const double s1 = mt.start + mt.speed * (simulation.start_time + simulation.duration) + half;
+      v.check(line->irregularity->start <= s0 && line->irregularity->start + line->irregularity->length >= s1, "line",
+              "line.irregularity must cover the wheels' path: from the last car's rear wheelset at the start to the lead car's front wheelset at the end");
+    }
     v.check(!vehicle || vehicle->speed - vehicle->deceleration * (simulation.start_time + simulation.duration) > 0.0, "vehicle",
             "vehicle.deceleration would stop the car before the end of the run (speed - deceleration * t must stay > 0)");
     v.check(!vehicle || !wheel_rail || std::abs(vehicle->car.wheelset.height - wheel_rail->nominal_radius) <= 1e-3, "vehicle",
@@ -292,10 +312,10 @@ struct CaseConfig {
               "line.irregularity must cover the wheels' path: from start - (bogie_semi_spacing + semi_wheelbase) to the car's last chainage + the same");
     }
     {
-      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train"};
+      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train"};
       bool unique = true;
       for (const auto& p : pantographs) unique = names.insert(p.name).second && unique;
-      v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train");
+      v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train, multibody_train");
     }
     v.check(!catenary || couplings.pantograph_contact.friction == 0.0 || catenary->axial_dofs, "couplings",
             "couplings.pantograph_contact.friction > 0 needs catenary.axial_dofs: true (the friction acts along the wire)");
@@ -333,6 +353,8 @@ struct CaseConfig {
             "with a pantograph's integrator.method sdirk, simulation.macro_step must be a multiple of its integrator.max_step");
     v.check(!vehicle || vehicle->integrator.method != vehicle::CarIntegration::kZhai || multiple(H, vehicle->integrator.step), "vehicle",
             "with vehicle.integrator.method zhai, simulation.macro_step must be a multiple of vehicle.integrator.step");
+    v.check(!multibody_train || multibody_train->scheme == train::MultibodyScheme::kMonolithic || multiple(H, multibody_train->integrator.step),
+            "multibody_train", "with scheme cyclic, simulation.macro_step must be a multiple of multibody_train.integrator.step");
     v.check(!bridge || multiple(checkpoint.segment, couplings.axle_loads.interval * H), "couplings",
             "checkpoint.segment must be a multiple of couplings.axle_loads.interval macro steps");
     v.check(!catenary || multiple(checkpoint.segment, couplings.pantograph_contact.interval * H), "couplings",

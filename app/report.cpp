@@ -136,8 +136,29 @@ nlohmann::json longitudinalTrain(const io::ResultsReader& r) {
   return out;
 }
 
+// Car ends of the multibody train: the largest compression and tension (coupler + dampers along
+// x), the coupler's extension and closing, its largest lateral force and the windshield's yaw
+// moment.
+nlohmann::json multibodyCarEnds(const io::ResultsReader& r) {
+  nlohmann::json ends = nlohmann::json::array();
+  const auto paths = r.seriesPaths();
+  if (std::find(paths.begin(), paths.end(), "multibody_train/end_force") == paths.end()) return {{"car_ends", ends}};
+  const Eigen::MatrixXd f = r.read("multibody_train/end_force"), d = r.read("multibody_train/coupler_deflection"),
+                        y = r.read("multibody_train/coupler_lateral_force"), m = r.read("multibody_train/windshield_yaw_moment");
+  for (Eigen::Index e = 0; e < f.cols(); ++e)
+    ends.push_back({{"end", std::to_string(e + 1) + "-" + std::to_string(e + 2)},
+                    {"max_compression_N", std::max(0.0, f.col(e).maxCoeff())},
+                    {"max_tension_N", std::max(0.0, -f.col(e).minCoeff())},
+                    {"max_extension_m", std::max(0.0, d.col(e).maxCoeff())},
+                    {"max_closing_m", std::max(0.0, -d.col(e).minCoeff())},
+                    {"max_coupler_lateral_force_N", y.col(e).cwiseAbs().maxCoeff()},
+                    {"max_windshield_yaw_moment_N_m", m.col(e).cwiseAbs().maxCoeff()}});
+  return {{"car_ends", ends}};
+}
+
 // Running-safety and ride indices of every car (docs/validation.md, "Vehicle indices").
-nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, const Eigen::MatrixXd& t) {
+// component: "vehicle" (one car) or "multibody_train" (every car of the train).
+nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, const Eigen::MatrixXd& t, const std::string& component) {
   nlohmann::json list = nlohmann::json::array();
   const auto series = r.seriesPaths();
   const double fs = t.rows() > 1 ? (t.rows() - 1) / (t(t.rows() - 1, 0) - t(0, 0)) : 0.0;
@@ -145,7 +166,7 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
   Eigen::Index first = 0;
   while (first < t.rows() && t(first, 0) < t(0, 0) + ev.skip) ++first;
   for (int car = 1;; ++car) {
-    const std::string p = "vehicle/car_" + std::to_string(car) + "/";
+    const std::string p = component + "/car_" + std::to_string(car) + "/";
     if (std::find(series.begin(), series.end(), p + "wheel_vertical_force") == series.end()) break;
     nlohmann::json c = {{"name", "car_" + std::to_string(car)}};
     const Eigen::Index n = t.rows() - first;
@@ -389,7 +410,11 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
     CaseConfig cfg;
     io::readConfig(io::ConfigTree::parse(attr("effective_case"), path.string() + ":effective_case"), cfg);
     if (cfg.catenary) j["pantographs"] = currentCollection(r, cfg, t);
-    if (cfg.vehicle) j["cars"] = carsReport(r, cfg, t);
+    if (cfg.vehicle) j["cars"] = carsReport(r, cfg, t, "vehicle");
+    if (cfg.multibody_train) {
+      j["cars"] = carsReport(r, cfg, t, "multibody_train");
+      j["multibody_train"] = multibodyCarEnds(r);
+    }
   }
   if (has("longitudinal_train/car_speed")) j["longitudinal_train"] = longitudinalTrain(r);
   return j;
@@ -510,6 +535,15 @@ std::string formatReport(const nlohmann::json& j) {
       std::snprintf(line, sizeof line, "  %5s   %20.1f   %16.1f   %8.1f / %.1f\n", e["end"].get<std::string>().c_str(),
                     1e-3 * e["max_compression_N"].get<double>(), 1e-3 * e["max_tension_N"].get<double>(),
                     1e3 * e["max_extension_m"].get<double>(), 1e3 * e["max_closing_m"].get<double>());
+      o << line;
+    }
+  }
+  if (j.contains("multibody_train")) {
+    o << "multibody train: car ends\n   end    max compression [kN]   max tension [kN]   coupler lateral [kN]   windshield yaw [kN m]\n";
+    for (const auto& e : j["multibody_train"]["car_ends"]) {
+      std::snprintf(line, sizeof line, "  %5s   %20.2f   %16.2f   %20.2f   %21.2f\n", e["end"].get<std::string>().c_str(),
+                    1e-3 * e["max_compression_N"].get<double>(), 1e-3 * e["max_tension_N"].get<double>(),
+                    1e-3 * e["max_coupler_lateral_force_N"].get<double>(), 1e-3 * e["max_windshield_yaw_moment_N_m"].get<double>());
       o << line;
     }
   }

@@ -1,5 +1,7 @@
 #include "app/simulation.hpp"
 
+#include <omp.h>
+
 #include <array>
 #include <optional>
 
@@ -45,6 +47,9 @@ SchedulerSettings schedulerSettings(const CaseConfig& c, int threads) {
 
 Simulation::Simulation(const CaseConfig& config, int threads)
     : config_(config), scheduler_(schedulerSettings(config, threads)) {
+  // The run's thread count also bounds the components' own parallel regions (the trains'
+  // partitions): `--threads 1` means one thread.
+  omp_set_num_threads(threads);
   if (config_.track) {
     coupling::TrackAssemblyInputs in;
     in.viaduct = config_.bridge ? &*config_.bridge : nullptr;
@@ -105,15 +110,23 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     longitudinal_train_ = std::make_unique<train::LongitudinalTrain>("longitudinal_train", *config_.longitudinal_train);
     scheduler_.add(*longitudinal_train_);
   }
-  if (config_.vehicle) {
+  if (config_.vehicle || config_.multibody_train) {
     // The wheel-rail contact is evaluated inside the car's own integration (it is stiff, ~1 kHz):
     // the vehicle component gets the contact model from the coupling library, not a macro-step
-    // exchange (subsystems/vehicle/wheel_rail_interface.hpp).
+    // exchange (subsystems/vehicle/wheel_rail_interface.hpp). So do the cars of a train, whose
+    // car-end connections are internal to the train (the cyclic-variable sweep).
     alignment_ = std::make_unique<line::Alignment>(config_.line->alignment);
     if (config_.line->irregularity) irregularity_ = std::make_unique<line::TrackIrregularity>(line::TrackIrregularity::generate(*config_.line->irregularity));
     wheel_rail_ = std::make_unique<wheel_rail::TableVehicleContact>(*config_.wheel_rail);
+  }
+  if (config_.vehicle) {
     vehicle_ = std::make_unique<vehicle::Vehicle>("vehicle", *config_.vehicle, *wheel_rail_, *alignment_, irregularity_.get());
     scheduler_.add(*vehicle_);
+  }
+  if (config_.multibody_train) {
+    multibody_train_ = std::make_unique<train::MultibodyTrain>("multibody_train", *config_.multibody_train, *wheel_rail_, *alignment_,
+                                                               irregularity_.get());
+    scheduler_.add(*multibody_train_);
   }
 }
 

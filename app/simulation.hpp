@@ -14,6 +14,7 @@
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
 #include "subsystems/train/longitudinal_train_component.hpp"
+#include "subsystems/train/multibody_train.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
 
 namespace hstsim::app {
@@ -51,6 +52,7 @@ class Simulation {
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;
+  std::unique_ptr<train::MultibodyTrain> multibody_train_;
   Scheduler scheduler_;
   int time_series_ = -1;
 };

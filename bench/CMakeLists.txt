@@ -23,3 +23,9 @@ set_target_properties(bench_train_longitudinal PROPERTIES RUNTIME_OUTPUT_DIRECTO
 add_executable(bench_track_viaduct track_viaduct.cpp)
 target_link_libraries(bench_track_viaduct PRIVATE hstsim_coupling hstsim_project_options)
 set_target_properties(bench_track_viaduct PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The train of multibody cars car by car: cost per car-second for 1-16 cars, 16 cars in 2 partitions on 1 and 2 threads.
+add_executable(bench_train_multibody train_multibody.cpp)
+target_link_libraries(bench_train_multibody PRIVATE hstsim_coupling hstsim_io hstsim_project_options)
+target_compile_definitions(bench_train_multibody PRIVATE HSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_train_multibody PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

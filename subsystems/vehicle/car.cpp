@@ -121,6 +121,14 @@ void Car::finishStep() {
   ++steps_;
 }
 
+void Car::setState(double t, const double* q, const double* v, const double* z) {
+  t_ = t;
+  q_ = Eigen::Map<const Vector>(q, q_.size());
+  v_ = Eigen::Map<const Vector>(v, v_.size());
+  z_ = Eigen::Map<const Vector>(z, z_.size());
+  evaluateAt(t_, q_.data(), v_.data(), z_.data(), a_.data(), zdot_.data());
+}
+
 void Car::pullState() {
   const Index n = model_.dofCount(), m = model_.internalCount();
   const Vector& y = ode_->state();

@@ -88,6 +88,9 @@ class Car final : private FirstOrderSystem {
   void evaluate(double t, const double* q, const double* v, const double* z, double* a, double* zdot) const { evaluateAt(t, q, v, z, a, zdot); }
   void evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, double* a, double* zdot) const;
   const CarIntegratorSettings& settings() const { return settings_; }
+  // Sets the state at time t (a train integrated as one system) and evaluates the car there
+  // with its current inputs.
+  void setState(double t, const double* q, const double* v, const double* z);
 
   double time() const { return t_; }
   const Vector& q() const { return q_; }

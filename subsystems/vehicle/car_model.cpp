@@ -11,32 +11,6 @@
 namespace hstsim::vehicle {
 namespace {
 
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 scale(double s, const Vec3& a) { return {s * a[0], s * a[1], s * a[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-
-using Mat3 = std::array<std::array<double, 3>, 3>;
-
-// A = Rz(ψ) Ry(−γ) Rx(α): heading ψ, grade angle γ (nose up), roll α about x (α = −φ for the cant).
-Mat3 frameRotation(double psi, double gamma, double phi) {
-  const double cz = std::cos(psi), sz = std::sin(psi), cy = std::cos(-gamma), sy = std::sin(-gamma), cx = std::cos(phi), sx = std::sin(phi);
-  const Mat3 Rz{{{cz, -sz, 0}, {sz, cz, 0}, {0, 0, 1}}};
-  const Mat3 Ry{{{cy, 0, sy}, {0, 1, 0}, {-sy, 0, cy}}};
-  const Mat3 Rx{{{1, 0, 0}, {0, cx, -sx}, {0, sx, cx}}};
-  auto mul = [](const Mat3& a, const Mat3& b) {
-    Mat3 c{};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
-    return c;
-  };
-  return mul(mul(Rz, Ry), Rx);
-}
-Vec3 transposeTimes(const Mat3& A, const Vec3& v) {
-  return {A[0][0] * v[0] + A[1][0] * v[1] + A[2][0] * v[2], A[0][1] * v[0] + A[1][1] * v[1] + A[2][1] * v[2],
-          A[0][2] * v[0] + A[1][2] * v[1] + A[2][2] * v[2]};
-}
-
 // Vertical stiffness an element has at rest (it shares the static load in proportion).
 double staticVerticalStiffness(const SuspensionElementConfig& e) {
   switch (e.type) {
@@ -215,50 +189,19 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
                         CarWorkspace& ws, double f, double df, const BodyLoad* external) const {
   const int n = bodyCount();
   // Frames of every body and their placement relative to the carbody's frame.
-  Mat3 Ac{};
-  Vec3 Rc{};
   for (int i = 0; i < n; ++i) {
-    CarWorkspace::Frame& F = ws.frames[i];
-    const CarBody& b = d_.bodies[i];
-    F.geometry = alignment.at(chainage + b.x0);
-    const auto& G = F.geometry;
-    const double phi = G.cant_angle, sphi = std::sin(phi), cphi = std::cos(phi), gamma = std::atan(G.grade);
-    // The cant rolls the track plane towards the curve centre: for a left-hand curve (φ > 0) the
-    // left rail is the lower one, a rotation −φ about x (+x rotation lifts the left side).
-    F.omega = {-V * G.cant_angle_rate, -V * (G.curvature * sphi + G.vertical_curvature), V * G.curvature * cphi};
-    // ω_f ∝ V: a changing speed adds dV/V · ω_f to its rate.
-    F.domega = {0.0, 0.0, V * V * G.curvature_rate * cphi};
-    if (V > 0)
-      for (int k = 0; k < 3; ++k) F.domega[k] += dV / V * F.omega[k];
-    F.a0 = {dV, V * V * (G.curvature * cphi - G.vertical_curvature * sphi), V * V * (G.curvature * sphi + G.vertical_curvature * cphi)};
-    F.rotation = frameRotation(G.heading, gamma, -phi);
-    const Mat3& A = F.rotation;
-    F.g = {-kGravity * A[2][0], -kGravity * A[2][1], -kGravity * A[2][2]};
-    if (i == d_.carbody) {
-      Ac = A;
-      Rc = {G.x, G.y, G.elevation};
-    }
+    static_cast<TrackFrame&>(ws.frames[i]) = trackFrame(alignment.at(chainage + d_.bodies[i].x0), V, dV);
   }
-  const CarWorkspace::Frame& Fc = ws.frames[d_.carbody];
+  const TrackFrame& Fc = ws.frames[d_.carbody];
   const double x0c = d_.bodies[d_.carbody].x0;
   for (int i = 0; i < n; ++i) {
     CarWorkspace::Frame& F = ws.frames[i];
-    const auto& G = F.geometry;
     if (i == d_.carbody) {
       F.e = F.de = F.dtheta = F.ddtheta = Vec3{};
       continue;
     }
-    const Mat3& A = F.rotation;
-    const Vec3 nominal{d_.bodies[i].x0 - x0c, 0.0, 0.0};
-    const Vec3 offset = transposeTimes(Ac, {G.x - Rc[0], G.y - Rc[1], G.elevation - Rc[2]});
-    F.e = sub(offset, nominal);
-    // ΔA = Acᵀ A: its skew part is the small relative rotation, its first column the relative tangent.
-    Mat3 dA{};
-    for (int r = 0; r < 3; ++r)
-      for (int col = 0; col < 3; ++col) dA[r][col] = Ac[0][r] * A[0][col] + Ac[1][r] * A[1][col] + Ac[2][r] * A[2][col];
-    F.dtheta = {0.5 * (dA[2][1] - dA[1][2]), 0.5 * (dA[0][2] - dA[2][0]), 0.5 * (dA[1][0] - dA[0][1])};
-    F.ddtheta = sub(F.omega, Fc.omega);
-    F.de = sub(scale(V, Vec3{dA[0][0] - 1.0, dA[1][0], dA[2][0]}), cross(Fc.omega, offset));
+    const FramePlacement p = placeRelative(Fc, F, d_.bodies[i].x0 - x0c, V);
+    F.e = p.e, F.de = p.de, F.dtheta = p.dtheta, F.ddtheta = p.ddtheta;
   }
 
   for (auto& l : ws.suspension_load) l.fill(0.0);

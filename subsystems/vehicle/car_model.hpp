@@ -41,6 +41,7 @@
 #include "subsystems/line/alignment.hpp"
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/vehicle/car_type_config.hpp"
+#include "subsystems/vehicle/track_frame.hpp"
 #include "subsystems/vehicle/wheel_rail_interface.hpp"
 
 namespace hstsim::vehicle {
@@ -102,12 +103,10 @@ using BodyLoad = std::array<double, 6>;
 
 // Per-car evaluation results and scratch (no allocation after construction).
 struct CarWorkspace {
-  struct Frame {
-    line::AlignmentPoint geometry;
+  // Each body's track frame (track_frame.hpp) and its placement relative to the carbody's.
+  struct Frame : TrackFrame {
     Vec3 e{}, de{};         // frame origin offset (minus the nominal x0) in the carbody frame, and its rate
     Vec3 dtheta{}, ddtheta{};  // small rotation relative to the carbody frame and its rate
-    Vec3 omega{}, domega{}, a0{}, g{};  // frame angular velocity, its rate, origin acceleration, gravity (own axes)
-    std::array<std::array<double, 3>, 3> rotation{};  // frame axes in the plan/elevation system (columns)
   };
   std::vector<Frame> frames;
   std::vector<std::array<double, 6>> suspension_load;  // per body: force (3) and moment (3) from the suspension and the external loads, own axes

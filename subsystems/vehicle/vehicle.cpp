@@ -2,6 +2,8 @@
 
 #include <span>
 
+#include "subsystems/vehicle/car_outputs.hpp"
+
 namespace hstsim::vehicle {
 
 Vehicle::Vehicle(std::string name, const VehicleConfig& config, const WheelRailContactModel& contact, const line::Alignment& alignment,
@@ -33,83 +35,12 @@ void Vehicle::advance(double t, double h) {
 }
 
 void Vehicle::declareOutputs(OutputRecorder& out) {
-  const auto& d = model_->description();
-  std::vector<std::string> dofs, wheels, wheelsets;
-  for (const auto& b : d.bodies)
-    for (const char* q : {"x", "y", "z", "roll", "pitch", "yaw"}) dofs.push_back(b.name + "_" + q);
-  for (int w : model_->wheelsets()) {
-    wheelsets.push_back(d.bodies[w].name);
-    wheels.push_back(d.bodies[w].name + "_left");
-    wheels.push_back(d.bodies[w].name + "_right");
-  }
-  std::vector<std::string> floors, bogies;
-  for (std::size_t i = 0; i < d.floor_points.size(); ++i) {
-    const std::string f = d.floor_points[i] >= 0 ? "front" : "rear";
-    floors.push_back(f + "_longitudinal");
-    floors.push_back(f + "_lateral");
-    floors.push_back(f + "_vertical");
-  }
-  for (const auto& b : d.bodies)
-    if (!b.wheelset && &b != &d.bodies[d.carbody]) bogies.push_back(b.name);
   series_.clear();
-  for (const auto& c : cars_) {
-    const std::string p = c->name() + "/";
-    Series s{};
-    s.chainage = out.declare({p + "chainage", "m", "Chainage of the car centre", {"s"}});
-    s.speed = out.declare({p + "speed", "m/s", "Running speed", {"V"}});
-    s.bodies = out.declare({p + "body_displacement", "m, rad", "Displacements and rotations of every body in its track-following frame", dofs});
-    s.wheel_q = out.declare({p + "wheel_vertical_force", "N", "Vertical wheel-rail force Q on each wheel (track frame)", wheels});
-    s.wheel_y = out.declare({p + "wheel_lateral_force", "N", "Lateral wheel-rail force Y on each wheel (track frame, + left)", wheels});
-    s.wheelset_y = out.declare({p + "wheelset_lateral_force", "N", "Wheelset lateral force H = Y_left + Y_right (+ left)", wheelsets});
-    s.carbody_acc = out.declare({p + "carbody_acceleration", "m/s^2",
-                                 "Carbody acceleration at the floor points over the bogie centres, relative to the track frame (longitudinal + forward, lateral + left, vertical + up)", floors});
-    s.bogie_acc = out.declare({p + "bogie_lateral_acceleration", "m/s^2", "Lateral acceleration of each bogie frame's CoG relative to its track frame", bogies});
-    s.holding = out.declare({p + "holding_force", "N", "Longitudinal force holding the carbody at the prescribed speed (traction + forward)", {"F"}});
-    series_.push_back(s);
-  }
+  for (const auto& c : cars_) series_.push_back(declareCarSeries(out, *c));
 }
 
 void Vehicle::recordOutputs(OutputRecorder& out) {
-  const auto& d = model_->description();
-  for (std::size_t k = 0; k < cars_.size(); ++k) {
-    const Car& c = *cars_[k];
-    const Series& s = series_[k];
-    const CarWorkspace& ws = c.workspace();
-    row_[0] = c.chainageAt(c.time());
-    out.record(s.chainage, std::span<const double>(row_.data(), 1));
-    row_[0] = c.speedAt(c.time());
-    out.record(s.speed, std::span<const double>(row_.data(), 1));
-    out.record(s.bodies, std::span<const double>(c.q().data(), static_cast<std::size_t>(c.q().size())));
-    const std::size_t nw = model_->wheelsets().size();
-    for (std::size_t w = 0; w < nw; ++w) {
-      row_[2 * w] = ws.contact[w].wheel[0].force[2];
-      row_[2 * w + 1] = ws.contact[w].wheel[1].force[2];
-    }
-    out.record(s.wheel_q, std::span<const double>(row_.data(), 2 * nw));
-    for (std::size_t w = 0; w < nw; ++w) {
-      row_[2 * w] = ws.contact[w].wheel[0].force[1];
-      row_[2 * w + 1] = ws.contact[w].wheel[1].force[1];
-    }
-    out.record(s.wheel_y, std::span<const double>(row_.data(), 2 * nw));
-    for (std::size_t w = 0; w < nw; ++w) row_[w] = ws.contact[w].wheel[0].force[1] + ws.contact[w].wheel[1].force[1];
-    out.record(s.wheelset_y, std::span<const double>(row_.data(), nw));
-    const int cb = d.carbody;
-    const auto& a = c.a();
-    const CarBody& body = d.bodies[cb];
-    for (std::size_t i = 0; i < d.floor_points.size(); ++i) {
-      const double rx = d.floor_points[i] - body.x0, rz = d.floor_height - body.height;
-      row_[3 * i] = a(6 * cb) + a(6 * cb + 4) * rz;
-      row_[3 * i + 1] = a(6 * cb + 1) + a(6 * cb + 5) * rx - a(6 * cb + 3) * rz;
-      row_[3 * i + 2] = a(6 * cb + 2) - a(6 * cb + 4) * rx;
-    }
-    out.record(s.carbody_acc, std::span<const double>(row_.data(), 3 * d.floor_points.size()));
-    std::size_t nb = 0;
-    for (int i = 0; i < static_cast<int>(d.bodies.size()); ++i)
-      if (!d.bodies[i].wheelset && i != cb) row_[nb++] = a(6 * i + 1);
-    out.record(s.bogie_acc, std::span<const double>(row_.data(), nb));
-    row_[0] = ws.holding_force;
-    out.record(s.holding, std::span<const double>(row_.data(), 1));
-  }
+  for (std::size_t k = 0; k < cars_.size(); ++k) recordCarSeries(out, *cars_[k], series_[k], row_);
 }
 
 void Vehicle::saveState(StateArchive& archive) const {

@@ -9,6 +9,7 @@
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
 #include "subsystems/vehicle/car.hpp"
+#include "subsystems/vehicle/car_outputs.hpp"
 
 namespace hstsim::vehicle {
 
@@ -49,12 +50,7 @@ class Vehicle final : public Component {
   void initialize(double t0) override;
   void beginSegment(double t) override;
   void advance(double t, double h) override;
-  // Per car, under name()/car_<i>/: chainage (m), body_displacement (m, rad: x y z roll pitch yaw
-  // of every body in its track frame), wheel_vertical_force Q and wheel_lateral_force Y (N, on
-  // each wheel in its wheelset's track frame, Y + left), wheelset_lateral_force (N, Y_left +
-  // Y_right), speed (m/s), carbody_acceleration (m/s², longitudinal, lateral and vertical at the floor points over the
-  // bogie centres, relative to the track frame: the quasi-static curving share V²/R − g·φ is not
-  // in it), bogie_lateral_acceleration (m/s², frame CoG), holding_force (N).
+  // Per car, under name()/car_<i>/: the series of car_outputs.hpp.
   void declareOutputs(OutputRecorder& out) override;
   void recordOutputs(OutputRecorder& out) override;
   void saveState(StateArchive& archive) const override;
@@ -64,10 +60,7 @@ class Vehicle final : public Component {
  private:
   std::unique_ptr<CarModel> model_;
   std::vector<std::unique_ptr<Car>> cars_;
-  struct Series {
-    int chainage, speed, bodies, wheel_q, wheel_y, wheelset_y, carbody_acc, bogie_acc, holding;
-  };
-  std::vector<Series> series_;
+  std::vector<CarSeries> series_;
   std::vector<double> row_;
 };
 

@@ -331,6 +331,36 @@ TEST(Cli, LongitudinalTrainRestartThreadsAndReport) {
     EXPECT_TRUE(j["longitudinal_train"]["car_ends"][0].contains(key)) << key;
 }
 
+TEST(Cli, MultibodyTrainRestartThreadsAndReport) {
+  // The multibody train (4 cars, 2 partitions): kill -9 between checkpoints and a restart, and a
+  // run on 2 threads, give bitwise the results of the uninterrupted 1-thread run; the report
+  // lists every car with its indices and every car end.
+  // (The rear car's braking starts at 0.3 s, so the run is cut to 0.35 s: a 2-thread run with
+  // a barrier per macro step is slow on a loaded 2-core machine.)
+  const std::string c = "cases/multibody_short.yaml --set simulation.duration=0.35 --set running_evaluation.skip=0.1";
+  const fs::path ref = scratch("mbt_ref"), killed = scratch("mbt_kill"), two = scratch("mbt_2");
+  ASSERT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=250").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  ASSERT_EQ(runHstsim("run " + c + " -q --threads 2 -o '" + two.string() + "'").code, 0);
+  expectIdenticalResults(ref / "results.h5", two / "results.h5");
+  const Result r = runHstsim("report '" + (ref / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["cars"].size(), 4u);
+  for (const auto& car : j["cars"])
+    for (const char* key : {"name", "derailment_coefficient_max", "wheel_unloading_max", "sperling", "comfort_nmv", "bogie_lateral_acceleration_max_m_s2"})
+      EXPECT_TRUE(car.contains(key)) << key;
+  ASSERT_EQ(j["multibody_train"]["car_ends"].size(), 3u);
+  // The rear car brakes, ramping to 20 kN over 0.3 s: the end in front of it carries it in
+  // tension (dynamically: the car-end mode's overshoot is at most the quasi-static force again).
+  const double tension = j["multibody_train"]["car_ends"][2]["max_tension_N"].get<double>();
+  EXPECT_GT(tension, 1.0e4);
+  EXPECT_LT(tension, 4.0e4);
+}
+
 TEST(Cli, TrackRunRestartsBitwiseAndReportsTrackMaxima) {
   // Multirate track (slabs every 5 macro steps): a kill -9 between checkpoints and a restart
   // reproduce every dataset bitwise; the report has the track object.

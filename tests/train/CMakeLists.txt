@@ -2,3 +2,7 @@ hstsim_add_gtest(test_train
   SOURCES test_train.cpp
   LIBS hstsim_subsystems
   LABELS validation)
+hstsim_add_gtest(test_multibody_train
+  SOURCES test_multibody_train.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)

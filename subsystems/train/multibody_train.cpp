@@ -1,0 +1,453 @@
+#include "subsystems/train/multibody_train.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <span>
+
+#include "hstsim/core/error.hpp"
+#include "subsystems/train/cyclic_sweep.hpp"
+#include "subsystems/vehicle/track_frame.hpp"
+
+namespace hstsim::train {
+
+using vehicle::add;
+using vehicle::BodyLoad;
+using vehicle::cross;
+using vehicle::scale;
+using vehicle::sub;
+using vehicle::Vec3;
+
+// The whole train as one first-order system for CVODE (scheme monolithic): per car its
+// [q, v, z], then the car-end damper strokes.
+class MultibodyTrain::WholeTrainSystem final : public FirstOrderSystem {
+ public:
+  explicit WholeTrainSystem(MultibodyTrain& train) : train_(train) {
+    Index o = 0;
+    for (const auto& c : train_.cars_) {
+      offset_.push_back(o);
+      o += 2 * c->model().dofCount() + c->model().internalCount();
+    }
+    strokes_ = o;
+    size_ = o + static_cast<Index>(train_.stroke_.size());
+  }
+  Index size() const override { return size_; }
+  Index offset(std::size_t car) const { return offset_[car]; }
+  Index strokes() const { return strokes_; }
+
+  void rhs(double t, const double* y, double* ydot) const override {
+    MultibodyTrain& tr = train_;
+    const std::size_t n = tr.cars_.size(), m = tr.damper_y_.size();
+    for (std::size_t e = 0; e + 1 < n; ++e) {
+      const double *qf = y + offset_[e], *qr = y + offset_[e + 1];
+      const Index nf = tr.cars_[e]->model().dofCount(), nr = tr.cars_[e + 1]->model().dofCount();
+      tr.evaluateEnd(e, t, qf, qf + nf, qr, qr + nr, y + strokes_ + static_cast<Index>(e * m), tr.ends_[e], ydot + strokes_ + static_cast<Index>(e * m));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      tr.applyEndLoads(i, t, i > 0 ? &tr.ends_[i - 1] : nullptr, i + 1 < n ? &tr.ends_[i] : nullptr);
+      vehicle::Car& c = *tr.cars_[i];
+      const Index k = c.model().dofCount(), o = offset_[i];
+      for (Index j = 0; j < k; ++j) ydot[o + j] = y[o + k + j];
+      c.evaluate(t, y + o, y + o + k, y + o + 2 * k, c.externalLoad().data(), ydot + o + k, ydot + o + 2 * k);
+    }
+  }
+
+ private:
+  MultibodyTrain& train_;
+  std::vector<Index> offset_;
+  Index strokes_ = 0, size_ = 0;
+};
+
+MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& config, const vehicle::WheelRailContactModel& contact,
+                               const line::Alignment& alignment, const line::TrackIrregularity* irregularity)
+    : Component(std::move(name)), config_(config), alignment_(alignment), damper_(config.connection.damper.asMaxwell()) {
+  const auto& c = config_;
+  if (c.connection.damper_count == 1) damper_y_ = {0.0};
+  if (c.connection.damper_count == 2) damper_y_ = {c.attachment.damper_lateral, -c.attachment.damper_lateral};
+  // One model per car type, and one for the held car's type with its carbody held.
+  std::vector<int> model_of_type(c.car_types.size(), -1);
+  int held_model = -1;
+  auto makeModel = [&](std::size_t type, bool held) {
+    vehicle::CarOptions options;
+    options.wheelset_spin = c.wheelset_spin;
+    options.hold_carbody_longitudinal = held;
+    models_.push_back(std::make_unique<vehicle::CarModel>(
+        vehicle::describeCar(c.car_types[type], "multibody_train.car_types[" + std::to_string(type) + "]"), contact, options));
+    return static_cast<int>(models_.size()) - 1;
+  };
+  vehicle::CarIntegratorSettings car_settings = c.integrator;
+  // Monolithic: the cars are state holders and evaluators; CVODE integrates the whole train.
+  if (c.scheme == MultibodyScheme::kMonolithic) car_settings.method = vehicle::CarIntegration::kZhai;
+  for (std::size_t i = 0; i < c.formation.size(); ++i) {
+    std::size_t type = 0;
+    while (c.car_types[type].name != c.formation[i]) ++type;
+    int m;
+    if (static_cast<int>(i) == c.held_car) {
+      if (held_model < 0) held_model = makeModel(type, true);
+      m = held_model;
+    } else {
+      if (model_of_type[type] < 0) model_of_type[type] = makeModel(type, false);
+      m = model_of_type[type];
+    }
+    cars_.push_back(std::make_unique<vehicle::Car>(this->name() + "/car_" + std::to_string(i + 1), *models_[static_cast<std::size_t>(m)],
+                                                   alignment, irregularity, c.start - static_cast<double>(i) * c.car_spacing, c.speed,
+                                                   car_settings, 0.0, c.irregularity_ramp));
+  }
+  ends_.resize(cars_.size() - 1);
+  stroke_.assign(ends_.size() * damper_y_.size(), 0.0);
+  stroke_rate_ = stroke_rate_prev_ = stroke_;
+  errors_.assign(static_cast<std::size_t>(c.partitions), nullptr);
+  for (int g = 0; g + 1 < c.partitions; ++g) {
+    Boundary B;
+    B.front_car = partitionRange(cars_.size(), c.partitions, g).second - 1;
+    B.rear_car = B.front_car + 1;
+    const Index nf = cars_[B.front_car]->model().dofCount(), nr = cars_[B.rear_car]->model().dofCount();
+    B.qf = B.vf = B.af = B.ghost_qf = B.ghost_vf = Vector::Zero(nf);
+    B.qr = B.vr = B.ar = B.ghost_qr = B.ghost_vr = Vector::Zero(nr);
+    B.z.assign(damper_y_.size(), 0.0);
+    B.zdot = B.ghost_z = B.zdot_scratch = B.z;
+    boundaries_.push_back(std::move(B));
+  }
+  std::size_t rows = 1;
+  for (const auto& car : cars_) rows = std::max(rows, static_cast<std::size_t>(car->model().dofCount()));
+  row_.assign(std::max(rows, ends_.size()), 0.0);
+  if (c.scheme == MultibodyScheme::kMonolithic) {
+    whole_ = std::make_unique<WholeTrainSystem>(*this);
+    OdeSettings o;
+    o.rtol = c.integrator.rtol;
+    o.max_step = c.integrator.max_step;
+    o.atol = Vector::Constant(whole_->size(), c.integrator.atol_displacement);
+    for (std::size_t i = 0; i < cars_.size(); ++i)
+      o.atol.segment(whole_->offset(i) + cars_[i]->model().dofCount(), cars_[i]->model().dofCount()).setConstant(c.integrator.atol_velocity);
+    ode_ = std::make_unique<OdeIntegrator>(this->name(), *whole_, o);
+  }
+}
+
+MultibodyTrain::~MultibodyTrain() = default;
+
+void MultibodyTrain::evaluateEnd(std::size_t e, double t, const double* qf, const double* vf, const double* qr, const double* vr,
+                                 const double* z, CarEndState& out, double* zdot) const {
+  const vehicle::Car &front = *cars_[e], &rear = *cars_[e + 1];
+  const auto& df = front.model().description();
+  const auto& dr = rear.model().description();
+  const int cf = df.carbody, cr = dr.carbody;
+  const vehicle::CarBody &bf = df.bodies[static_cast<std::size_t>(cf)], &br = dr.bodies[static_cast<std::size_t>(cr)];
+  const double V = config_.speed, L = config_.car_spacing;
+  const double sf = front.chainageAt(t) + bf.x0, sr = rear.chainageAt(t) + br.x0;
+  const vehicle::TrackFrame Tf = vehicle::trackFrame(alignment_.at(sf), V, 0.0), Tr = vehicle::trackFrame(alignment_.at(sr), V, 0.0);
+  const vehicle::FramePlacement pl = vehicle::placeRelative(Tf, Tr, sr - sf, V);
+  auto vec = [](const double* x, int body, int k) { return Vec3{x[6 * body + k], x[6 * body + k + 1], x[6 * body + k + 2]}; };
+  const Vec3 uf = vec(qf, cf, 0), thf = vec(qf, cf, 3), duf = vec(vf, cf, 0), omf = vec(vf, cf, 3);
+  const Vec3 ur = vec(qr, cr, 0), thr = vec(qr, cr, 3), dur = vec(vr, cr, 0), omr = vec(vr, cr, 3);
+  // Motion of a carbody point P (relative to its CoG, own axes) from its nominal place, in the
+  // front carbody's frame (the car model's first-order point motion).
+  auto frontPoint = [&](const Vec3& P, Vec3& u, Vec3& du) {
+    u = add(uf, cross(thf, P));
+    du = add(duf, cross(omf, P));
+  };
+  auto rearPoint = [&](const Vec3& P, Vec3& u, Vec3& du) {
+    const Vec3 rel{P[0], P[1], br.height + P[2]};
+    u = add(add(pl.e, cross(pl.dtheta, rel)), add(ur, cross(thr, P)));
+    du = add(add(pl.de, cross(pl.ddtheta, rel)), add(dur, cross(omr, P)));
+  };
+  out.front.fill(0.0);
+  out.rear.fill(0.0);
+  // A force f (front frame axes) at P on the front carbody and −f at Q on the rear one.
+  auto applyPair = [&](const Vec3& P, const Vec3& Q, const Vec3& f) {
+    const Vec3 mf = cross(add(P, cross(thf, P)), f);
+    const Vec3 fr = scale(-1.0, sub(f, cross(pl.dtheta, f)));  // into the rear frame's axes
+    const Vec3 mr = cross(add(Q, cross(thr, Q)), fr);
+    for (int k = 0; k < 3; ++k) {
+      out.front[static_cast<std::size_t>(k)] += f[static_cast<std::size_t>(k)];
+      out.front[static_cast<std::size_t>(3 + k)] += mf[static_cast<std::size_t>(k)];
+      out.rear[static_cast<std::size_t>(k)] += fr[static_cast<std::size_t>(k)];
+      out.rear[static_cast<std::size_t>(3 + k)] += mr[static_cast<std::size_t>(k)];
+    }
+  };
+
+  // Coupler: a bar between the pivots; the law on the change of their distance, along the bar.
+  const auto& at = config_.attachment;
+  const double c = at.coupler_pivot;
+  const Vec3 Pf{-(0.5 * L - c) - bf.x0, 0.0, at.coupler_height - bf.height};
+  const Vec3 Pr{(0.5 * L - c) - br.x0, 0.0, at.coupler_height - br.height};
+  Vec3 u1, du1, u2, du2;
+  frontPoint(Pf, u1, du1);
+  rearPoint(Pr, u2, du2);
+  // Nominal pivot places in the front frame: −L/2 + c − x0 and −L/2 − c − x0 (x0 the front
+  // carbody's CoG ahead of its car centre), 2c apart; u1, u2 are the motions from there.
+  const Vec3 bar = add(Vec3{2.0 * c, 0.0, 0.0}, sub(u1, u2));
+  const double len = std::sqrt(bar[0] * bar[0] + bar[1] * bar[1] + bar[2] * bar[2]);
+  const Vec3 dir = scale(1.0 / len, bar);
+  const Vec3 rate = sub(du1, du2);
+  out.coupler_deflection = len - 2.0 * c;
+  out.coupler_force = config_.connection.coupler.at(out.coupler_deflection, dir[0] * rate[0] + dir[1] * rate[1] + dir[2] * rate[2]);
+  const Vec3 fc = scale(out.coupler_force, dir);
+  out.coupler_lateral = fc[1];
+  applyPair(Pf, Pr, fc);
+
+  // End dampers along x.
+  out.damper_force = 0.0;
+  for (std::size_t k = 0; k < damper_y_.size(); ++k) {
+    const double a = at.damper_end;
+    const Vec3 Df{-(0.5 * L - a) - bf.x0, damper_y_[k], at.damper_height - bf.height};
+    const Vec3 Dr{(0.5 * L - a) - br.x0, damper_y_[k], at.damper_height - br.height};
+    frontPoint(Df, u1, du1);
+    rearPoint(Dr, u2, du2);
+    const double d = u1[0] - u2[0];
+    const double F = damper_.force(d, z[k]);
+    zdot[k] = damper_.strokeRate(d, z[k]);
+    out.damper_force += F;
+    applyPair(Df, Dr, Vec3{F, 0.0, 0.0});
+  }
+  out.longitudinal_force = fc[0] + out.damper_force;
+
+  // Windshield: moments from the relative rotation (rear − front, front axes).
+  const Vec3 rel = sub(add(thr, pl.dtheta), thf), rel_rate = sub(add(omr, pl.ddtheta), omf);
+  const auto& w = config_.connection.windshield;
+  const Vec3 M{0.0, w.moment(rel[1], rel_rate[1]), w.moment(rel[2], rel_rate[2])};
+  out.windshield_pitch = M[1];
+  out.windshield_yaw = M[2];
+  out.relative_yaw = rel[2];
+  const Vec3 Mr = sub(M, cross(pl.dtheta, M));
+  for (int k = 0; k < 3; ++k) {
+    out.front[static_cast<std::size_t>(3 + k)] -= M[static_cast<std::size_t>(k)];
+    out.rear[static_cast<std::size_t>(3 + k)] += Mr[static_cast<std::size_t>(k)];
+  }
+}
+
+void MultibodyTrain::applyEndLoads(std::size_t i, double t, const CarEndState* front_end, const CarEndState* rear_end) {
+  vehicle::Car& c = *cars_[i];
+  const auto cb = static_cast<std::size_t>(c.model().description().carbody);
+  BodyLoad& l = c.externalLoad()[cb];
+  l.fill(0.0);
+  for (const ForceProgramme& f : config_.forces)
+    if (f.car == static_cast<int>(i)) l[0] += f.at(t);
+  if (front_end)
+    for (std::size_t k = 0; k < 6; ++k) l[k] += front_end->rear[k];
+  if (rear_end)
+    for (std::size_t k = 0; k < 6; ++k) l[k] += rear_end->front[k];
+}
+
+void MultibodyTrain::initialize(double t0) {
+  t_ = t0;
+  has_previous_ = false;
+  std::fill(stroke_.begin(), stroke_.end(), 0.0);
+  for (auto& c : cars_) c->initialize(t0);
+  const std::size_t m = damper_y_.size();
+  for (std::size_t e = 0; e < ends_.size(); ++e)
+    evaluateEnd(e, t0, cars_[e]->q().data(), cars_[e]->v().data(), cars_[e + 1]->q().data(), cars_[e + 1]->v().data(), stroke_.data() + e * m,
+                ends_[e], stroke_rate_.data() + e * m);
+  for (std::size_t i = 0; i < cars_.size(); ++i) {
+    applyEndLoads(i, t0, i > 0 ? &ends_[i - 1] : nullptr, i + 1 < cars_.size() ? &ends_[i] : nullptr);
+    cars_[i]->initialize(t0);  // again, with the car-end loads
+  }
+  if (ode_) {
+    Vector y(whole_->size());
+    for (std::size_t i = 0; i < cars_.size(); ++i) {
+      const vehicle::Car& c = *cars_[i];
+      const Index n = c.model().dofCount(), o = whole_->offset(i);
+      y.segment(o, n) = c.q();
+      y.segment(o + n, n) = c.v();
+      y.segment(o + 2 * n, c.model().internalCount()) = c.internal();
+    }
+    y.tail(static_cast<Index>(stroke_.size())) = Eigen::Map<const Vector>(stroke_.data(), static_cast<Index>(stroke_.size()));
+    ode_->reinit(t0, y);
+  }
+}
+
+void MultibodyTrain::beginSegment(double t) {
+  if (ode_) ode_->restart(t);
+}
+
+void MultibodyTrain::snapshotBoundaries() {
+  const std::size_t m = damper_y_.size();
+  for (Boundary& B : boundaries_) {
+    const vehicle::Car &f = *cars_[B.front_car], &r = *cars_[B.rear_car];
+    B.qf = f.q(), B.vf = f.v(), B.af = f.a();
+    B.qr = r.q(), B.vr = r.v(), B.ar = r.a();
+    for (std::size_t k = 0; k < m; ++k) B.z[k] = stroke_[B.front_car * m + k], B.zdot[k] = stroke_rate_[B.front_car * m + k];
+  }
+}
+
+void MultibodyTrain::partitionStep(int g, double t_new, double tau, bool first) {
+  const std::size_t n = cars_.size(), m = damper_y_.size();
+  const int P = config_.partitions;
+  const double dt = config_.integrator.step, phi = first ? 0.0 : 0.5;
+  const auto [begin, end] = partitionRange(n, P, g);
+  // Predict: the cars' new displacements and velocities, and the strokes of the car ends each
+  // car owns (its front end).
+  for (std::size_t i = begin; i < end; ++i) {
+    cars_[i]->predictStep(t_new);
+    if (i == 0) continue;
+    for (std::size_t k = (i - 1) * m; k < i * m; ++k) {
+      stroke_[k] += ((1.0 + phi) * stroke_rate_[k] - phi * stroke_rate_prev_[k]) * dt;
+      stroke_rate_prev_[k] = stroke_rate_[k];
+    }
+  }
+  // The neighbouring partitions' boundary cars, extrapolated from the macro step's start.
+  auto extrapolate = [tau](const Vector& q, const Vector& v, const Vector& a, Vector& q_out, Vector& v_out) {
+    for (Index j = 0; j < q.size(); ++j) {
+      q_out(j) = q(j) + tau * (v(j) + 0.5 * tau * a(j));
+      v_out(j) = v(j) + tau * a(j);
+    }
+  };
+  Boundary* front_boundary = g > 0 ? &boundaries_[static_cast<std::size_t>(g - 1)] : nullptr;
+  Boundary* rear_boundary = g + 1 < P ? &boundaries_[static_cast<std::size_t>(g)] : nullptr;
+  if (front_boundary) extrapolate(front_boundary->qf, front_boundary->vf, front_boundary->af, front_boundary->ghost_qf, front_boundary->ghost_vf);
+  if (rear_boundary) {
+    extrapolate(rear_boundary->qr, rear_boundary->vr, rear_boundary->ar, rear_boundary->ghost_qr, rear_boundary->ghost_vr);
+    for (std::size_t k = 0; k < m; ++k) rear_boundary->ghost_z[k] = rear_boundary->z[k] + tau * rear_boundary->zdot[k];
+  }
+  // Car ends from the new states: the partition's own ends and its front boundary end (owned by
+  // its first car), and its view of the rear boundary end.
+  for (std::size_t i = std::max<std::size_t>(begin, 1); i < end; ++i) {
+    const std::size_t e = i - 1;
+    const bool ghost = i == begin;
+    const double* qf = ghost ? front_boundary->ghost_qf.data() : cars_[e]->q().data();
+    const double* vf = ghost ? front_boundary->ghost_vf.data() : cars_[e]->v().data();
+    evaluateEnd(e, t_new, qf, vf, cars_[i]->q().data(), cars_[i]->v().data(), stroke_.data() + e * m, ends_[e], stroke_rate_.data() + e * m);
+  }
+  if (rear_boundary)
+    evaluateEnd(end - 1, t_new, cars_[end - 1]->q().data(), cars_[end - 1]->v().data(), rear_boundary->ghost_qr.data(), rear_boundary->ghost_vr.data(),
+                rear_boundary->ghost_z.data(), rear_boundary->front_view, rear_boundary->zdot_scratch.data());
+  // Finish: each car's accelerations with its car-end loads.
+  for (std::size_t i = begin; i < end; ++i) {
+    const CarEndState* rear_end = i + 1 < n ? (i + 1 == end && rear_boundary ? &rear_boundary->front_view : &ends_[i]) : nullptr;
+    applyEndLoads(i, t_new, i > 0 ? &ends_[i - 1] : nullptr, rear_end);
+    cars_[i]->finishStep();
+  }
+}
+
+void MultibodyTrain::pushMonolithicState() {
+  const Vector& y = ode_->state();
+  const std::size_t m = damper_y_.size();
+  for (std::size_t k = 0; k < stroke_.size(); ++k) stroke_[k] = y(whole_->strokes() + static_cast<Index>(k));
+  for (std::size_t e = 0; e < ends_.size(); ++e) {
+    const double *qf = y.data() + whole_->offset(e), *qr = y.data() + whole_->offset(e + 1);
+    evaluateEnd(e, t_, qf, qf + cars_[e]->model().dofCount(), qr, qr + cars_[e + 1]->model().dofCount(), stroke_.data() + e * m, ends_[e],
+                stroke_rate_.data() + e * m);
+  }
+  for (std::size_t i = 0; i < cars_.size(); ++i) {
+    applyEndLoads(i, t_, i > 0 ? &ends_[i - 1] : nullptr, i + 1 < cars_.size() ? &ends_[i] : nullptr);
+    const Index n = cars_[i]->model().dofCount(), o = whole_->offset(i);
+    cars_[i]->setState(t_, y.data() + o, y.data() + o + n, y.data() + o + 2 * n);
+  }
+}
+
+void MultibodyTrain::advance(double t, double h) {
+  const double t_end = t + h;
+  if (ode_) {
+    ode_->advanceTo(t_end);
+    t_ = t_end;
+    pushMonolithicState();
+    return;
+  }
+  const double step = config_.integrator.step;
+  const long steps = std::lround(h / step);
+  if (steps < 1 || std::abs(static_cast<double>(steps) * step - h) > 1e-9 * h)
+    throw SolverError(name(), t, 0, "the macro step is not a multiple of the train's zhai step");
+  snapshotBoundaries();
+  const int P = config_.partitions;
+  std::fill(errors_.begin(), errors_.end(), nullptr);
+  const bool started = has_previous_;
+#pragma omp parallel for schedule(static) if (P > 1)
+  for (int g = 0; g < P; ++g) {
+    try {
+      for (long k = 1; k <= steps; ++k) {
+        const double t_new = k == steps ? t_end : t + static_cast<double>(k) * step;
+        partitionStep(g, t_new, t_new - t, !started && k == 1);
+      }
+    } catch (...) {
+      errors_[static_cast<std::size_t>(g)] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors_)
+    if (e) std::rethrow_exception(e);  // the front-most partition's error: the same for any thread count
+  has_previous_ = true;
+  steps_ += steps;
+  t_ = t_end;
+}
+
+void MultibodyTrain::declareOutputs(OutputRecorder& out) {
+  car_series_.clear();
+  for (const auto& c : cars_) car_series_.push_back(vehicle::declareCarSeries(out, *c));
+  std::vector<std::string> ends;
+  for (std::size_t e = 0; e < ends_.size(); ++e) ends.push_back(std::to_string(e + 1) + "-" + std::to_string(e + 2));
+  if (ends.empty()) return;
+  const std::string p = name() + "/";
+  end_series_.force = out.declare({p + "end_force", "N", "Longitudinal car-end force, coupler + end dampers (< 0 tension)", ends});
+  end_series_.deflection = out.declare({p + "coupler_deflection", "m", "Change of the coupler's pivot distance (+ extension)", ends});
+  end_series_.lateral = out.declare({p + "coupler_lateral_force", "N", "Lateral component of the coupler force on the front car (+ left)", ends});
+  end_series_.yaw_moment = out.declare({p + "windshield_yaw_moment", "N*m", "Windshield moment about the vertical axis on the rear car", ends});
+  end_series_.relative_yaw = out.declare({p + "relative_yaw", "rad", "Yaw of the rear carbody relative to the front one", ends});
+}
+
+void MultibodyTrain::recordOutputs(OutputRecorder& out) {
+  for (std::size_t i = 0; i < cars_.size(); ++i) vehicle::recordCarSeries(out, *cars_[i], car_series_[i], row_);
+  if (ends_.empty()) return;
+  auto put = [&](int series, auto value) {
+    for (std::size_t e = 0; e < ends_.size(); ++e) row_[e] = value(ends_[e]);
+    out.record(series, std::span<const double>(row_.data(), ends_.size()));
+  };
+  put(end_series_.force, [](const CarEndState& s) { return s.longitudinal_force; });
+  put(end_series_.deflection, [](const CarEndState& s) { return s.coupler_deflection; });
+  put(end_series_.lateral, [](const CarEndState& s) { return s.coupler_lateral; });
+  put(end_series_.yaw_moment, [](const CarEndState& s) { return s.windshield_yaw; });
+  put(end_series_.relative_yaw, [](const CarEndState& s) { return s.relative_yaw; });
+}
+
+void MultibodyTrain::saveState(StateArchive& a) const {
+  const std::string p = name() + "/";
+  a.putReal(p + "time", t_);
+  a.putInt(p + "steps", steps_);
+  a.putInt(p + "has_previous", has_previous_ ? 1 : 0);
+  a.putReals(p + "stroke", stroke_);
+  a.putReals(p + "stroke_rate", stroke_rate_);
+  a.putReals(p + "stroke_rate_prev", stroke_rate_prev_);
+  // The car-end results as the steps left them (at partition boundaries the rear side's view,
+  // which a restart cannot recompute without the macro step's snapshot): the outputs.
+  std::vector<double> ends;
+  for (const CarEndState& e : ends_) {
+    ends.insert(ends.end(), {e.coupler_force, e.coupler_deflection, e.coupler_lateral, e.damper_force, e.longitudinal_force, e.windshield_yaw,
+                             e.windshield_pitch, e.relative_yaw});
+    ends.insert(ends.end(), e.front.begin(), e.front.end());
+    ends.insert(ends.end(), e.rear.begin(), e.rear.end());
+  }
+  a.putReals(p + "car_ends", ends);
+  for (const auto& c : cars_) c->saveState(a, c->name() + "/");
+  if (ode_) ode_->saveState(a, p + "ode/");
+}
+
+void MultibodyTrain::loadState(const StateArchive& a) {
+  const std::string p = name() + "/";
+  t_ = a.real(p + "time");
+  steps_ = a.integer(p + "steps");
+  has_previous_ = a.integer(p + "has_previous") != 0;
+  auto get = [&](const char* key, std::vector<double>& x) {
+    const auto& r = a.reals(p + key, static_cast<std::int64_t>(x.size()));
+    x.assign(r.begin(), r.end());
+  };
+  get("stroke", stroke_), get("stroke_rate", stroke_rate_), get("stroke_rate_prev", stroke_rate_prev_);
+  for (auto& c : cars_) c->loadState(a, c->name() + "/");  // with the saved car-end loads: the same accelerations
+  constexpr std::size_t kPerEnd = 20;
+  const auto& ends = a.reals(p + "car_ends", static_cast<std::int64_t>(kPerEnd * ends_.size()));
+  for (std::size_t e = 0; e < ends_.size(); ++e) {
+    const double* x = ends.data() + kPerEnd * e;
+    CarEndState& s = ends_[e];
+    s.coupler_force = x[0], s.coupler_deflection = x[1], s.coupler_lateral = x[2], s.damper_force = x[3], s.longitudinal_force = x[4];
+    s.windshield_yaw = x[5], s.windshield_pitch = x[6], s.relative_yaw = x[7];
+    std::copy(x + 8, x + 14, s.front.begin());
+    std::copy(x + 14, x + 20, s.rear.begin());
+  }
+  if (ode_) ode_->loadState(a, p + "ode/");
+}
+
+IntegratorStatistics MultibodyTrain::statistics() const {
+  if (ode_) return ode_->statistics();
+  IntegratorStatistics s;
+  s.steps = steps_;
+  s.residual_evaluations = steps_ * static_cast<long>(cars_.size());
+  return s;
+}
+
+}  // namespace hstsim::train

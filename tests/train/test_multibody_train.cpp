@@ -1,0 +1,190 @@
+// The train of multibody cars (CRH380A-like car types of the vehicle library, S1002 / UIC60
+// contact, Polach creep): quasi-static coupler forces of a braked train, the geometry of the
+// car ends in a curve, partitions and threads bitwise, and the car-by-car explicit integration
+// against the whole train integrated as one system by CVODE BDF.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "../vehicle/vehicle_fixtures.hpp"
+#include "hstsim/io/config_tree.hpp"
+#include "hstsim/io/config_visitors.hpp"
+#include "subsystems/train/multibody_train.hpp"
+
+using namespace hstsim;
+using namespace hstsim::train;
+namespace wr = hstsim::wheel_rail;
+
+namespace {
+
+// A train section read through the case reader (the library file by include), plus `extra`.
+MultibodyTrainConfig trainConfig(const std::string& extra) {
+  const std::string text = "include: ../library/train_crh380a_multibody.yaml\n" + extra;
+  MultibodyTrainConfig c;
+  io::readConfig(io::ConfigTree::parse(text, vehicle_test::sourcePath("cases/train/test_multibody.yaml")), c);
+  return c;
+}
+
+struct Fixture {
+  wr::TableVehicleContact contact{vehicle_test::crh380aContact()};
+  line::Alignment straight{line::AlignmentConfig{}};
+};
+
+Fixture& fixture() {
+  static Fixture f;  // the contact table is built once for all tests
+  return f;
+}
+
+}  // namespace
+
+// Lead car held at 350 km/h, each of the three cars behind it braked by 20 kN (a half-cosine
+// ramp over 3 s, sampled every 0.25 s, so that the ≈ 1 Hz longitudinal mode is hardly excited)
+// on straight, level, perfect track: in the steady state every free car's longitudinal
+// balance gives the car-end force = the braking behind it (60, 40, 20 kN tension) — the wheels
+// roll freely, so their creep carries no net longitudinal force once the spin has settled —
+// and the held car's holding force supplies the train's 60 kN.
+TEST(MultibodyTrain, BrakedCarsLoadTheCouplersWithTheForceBehindThem) {
+  auto c = trainConfig(
+      "formation: [motor, trailer, motor, trailer]\nspeed: 97.2222222222222\nstart: 300.0\npartitions: 2\n"
+      "integrator: {method: zhai, step: 2.5e-4}\n"
+      "forces:\n  - {car: 1, time: [0.00, 0.25, 0.50, 0.75, 1.00, 1.25, 1.50, 1.75, 2.00, 2.25, 2.50, 2.75, 3.00], force: [-0.0, -340.7, -1339.7, -2928.9, -5000.0, -7411.8, -10000.0, -12588.2, -15000.0, -17071.1, -18660.3, -19659.3, -20000.0]}\n  - {car: 2, time: [0.00, 0.25, 0.50, 0.75, 1.00, 1.25, 1.50, 1.75, 2.00, 2.25, 2.50, 2.75, 3.00], force: [-0.0, -340.7, -1339.7, -2928.9, -5000.0, -7411.8, -10000.0, -12588.2, -15000.0, -17071.1, -18660.3, -19659.3, -20000.0]}\n  - {car: 3, time: [0.00, 0.25, 0.50, 0.75, 1.00, 1.25, 1.50, 1.75, 2.00, 2.25, 2.50, 2.75, 3.00], force: [-0.0, -340.7, -1339.7, -2928.9, -5000.0, -7411.8, -10000.0, -12588.2, -15000.0, -17071.1, -18660.3, -19659.3, -20000.0]}\n");
+  MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  // The train's lowest longitudinal mode (≈ 1 Hz) is lightly damped (ζ ≈ 0.03): the steady
+  // state is the mean over the last 2 s, after the ramp.
+  std::vector<double> mean(4, 0.0);
+  int samples = 0;
+  for (int k = 1; k <= 500; ++k) {
+    train.advance((k - 1) * 1e-2, 1e-2);
+    if (k <= 300) continue;
+    for (std::size_t e = 0; e < 3; ++e) mean[e] += train.carEnd(e).longitudinal_force;
+    mean[3] += train.car(0).workspace().holding_force;
+    ++samples;
+  }
+  for (double& m : mean) m /= samples;
+  for (std::size_t e = 0; e < 3; ++e) {
+    const double expected = -2.0e4 * static_cast<double>(3 - e);
+    std::printf("end %zu-%zu: mean %.1f N (quasi-static %.0f N)\n", e + 1, e + 2, mean[e], expected);
+    // 1 % of the end force: what is left of the ramp's transient (its excitation of the 1 Hz mode
+    // is of the order (1/(ω T_ramp))² ≈ 0.3 % of the load).
+    EXPECT_NEAR(mean[e], expected, 0.01 * std::abs(expected));
+  }
+  std::printf("held car: mean holding force %.1f N (60 kN)\n", mean[3]);
+  EXPECT_NEAR(mean[3], 6.0e4, 0.01 * 6.0e4);
+}
+
+TEST(MultibodyTrain, CarEndsFollowTheCurveGeometry) {
+  auto c = trainConfig("formation: [motor, trailer, motor]\nspeed: 27.7777777777778\nstart: 700.0\nintegrator: {method: zhai, step: 2.5e-4}\n");
+  line::AlignmentConfig a;
+  a.elements = {{line::AlignmentElementType::kStraight, 500.0}, {line::AlignmentElementType::kTransition, 100.0},
+                {line::AlignmentElementType::kCurve, 1000.0, 2000.0}};
+  const line::Alignment curve(a);
+  MultibodyTrain train("multibody_train", c, fixture().contact, curve, nullptr);
+  train.initialize(0.0);
+  for (int k = 1; k <= 200; ++k) train.advance((k - 1) * 1e-2, 1e-2);
+  // All three cars (centres 700 − 25 i + 27.8 t ≥ 650 + 50 m into the curve at t = 2 s) are on the circle.
+  const double expected = 25.0 / 2000.0;
+  for (std::size_t e = 0; e < 2; ++e) {
+    std::printf("end %zu-%zu: relative yaw %.6f rad (L/R %.6f), coupler force %.1f N, deflection %.3f mm\n", e + 1, e + 2,
+                train.carEnd(e).relative_yaw, expected, train.carEnd(e).coupler_force, 1e3 * train.carEnd(e).coupler_deflection);
+    // 1 %: the carbodies' own yaw in their frames (suspension deflection under the curving
+    // forces) is ~1e-5 rad against 1.25e-2.
+    EXPECT_NEAR(std::abs(train.carEnd(e).relative_yaw), expected, 0.01 * expected);
+    EXPECT_LT(std::abs(train.carEnd(e).coupler_deflection), 0.5 * c.connection.coupler.slack);
+  }
+}
+
+// The results do not depend on the thread count (P = 3 on 1 and 2 threads: bitwise), and the
+// partition boundaries' Jacobi exchange (once per 1 ms macro step, second-order extrapolation)
+// stays close to the exact sweep (P = 1).
+TEST(MultibodyTrain, ThreadsGiveBitwiseTheSameResultsAndPartitionsStayCloseToTheSweep) {
+  line::IrregularityConfig ic;
+  ic.seed = 11;
+  ic.length = 400.0;
+  const auto irregularity = line::TrackIrregularity::generate(ic);
+  auto run = [&](int partitions, int threads) {
+    auto c = trainConfig("formation: [motor, trailer, motor, trailer, motor]\nspeed: 97.2222222222222\nstart: 150.0\npartitions: " +
+                         std::to_string(partitions) + "\nintegrator: {method: zhai, step: 2.5e-4}\n");
+    omp_set_num_threads(threads);
+    MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, &irregularity);
+    train.initialize(0.0);
+    std::vector<double> x, force;
+    for (int k = 1; k <= 300; ++k) {
+      train.advance((k - 1) * 1e-3, 1e-3);
+      for (std::size_t i = 0; i < train.carCount(); ++i) x.insert(x.end(), train.car(i).a().begin(), train.car(i).a().begin() + 3);
+      for (std::size_t e = 0; e < train.endCount(); ++e) force.push_back(train.carEnd(e).longitudinal_force);
+    }
+    return std::pair{x, force};
+  };
+  const auto a = run(1, 1), b = run(3, 1), d = run(3, 2);
+  omp_set_num_threads(1);
+  EXPECT_EQ(b.first, d.first);
+  EXPECT_EQ(b.second, d.second);
+  auto error = [](const std::vector<double>& x, const std::vector<double>& y) {
+    double diff = 0, peak = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) diff = std::max(diff, std::abs(x[i] - y[i])), peak = std::max(peak, std::abs(y[i]));
+    return diff / peak;
+  };
+  const double ea = error(b.first, a.first), ef = error(b.second, a.second);
+  std::printf("P = 3 vs P = 1: carbody acceleration %.3e, car-end force %.3e of their peaks\n", ea, ef);
+  // The extrapolated neighbour is off by O(j H³/6) in position (j the jerk) over a 1 ms
+  // macro step; the car ends (≤ 3 Hz, 0.7 kN here) feel it far below 1 %.
+  EXPECT_LT(ef, 1e-2);
+  EXPECT_LT(ea, 1e-2);
+}
+
+// The car-by-car explicit integration against the whole train integrated as one system (CVODE
+// BDF, error-controlled): three cars at 350 km/h on TB/T 3352 irregularities, the two rear cars
+// braking (a 0.2 s ramp to 20 kN), 0.4 s. Differences of the car-end forces and the carbody
+// accelerations relative to their peaks, at Zhai steps of 0.25 and 0.125 ms.
+TEST(MultibodyTrain, CarByCarAgreesWithTheWholeTrainAsOneSystem) {
+  line::IrregularityConfig ic;
+  ic.seed = 5;
+  ic.length = 400.0;
+  const auto irregularity = line::TrackIrregularity::generate(ic);
+  const std::string common =
+      "formation: [motor, trailer, motor]\nspeed: 97.2222222222222\nstart: 150.0\nirregularity_ramp: 5.0\n"
+      "forces:\n  - {car: 1, time: [0.0, 0.2], force: [0.0, -2.0e4]}\n  - {car: 2, time: [0.0, 0.2], force: [0.0, -2.0e4]}\n";
+  struct Record {
+    std::vector<double> force, acc;
+  };
+  auto run = [&](const std::string& scheme) {
+    MultibodyTrain train("multibody_train", trainConfig(common + scheme), fixture().contact, fixture().straight, &irregularity);
+    train.initialize(0.0);
+    Record r;
+    for (int k = 1; k <= 400; ++k) {
+      if (k % 100 == 1) train.beginSegment((k - 1) * 1e-3);
+      train.advance((k - 1) * 1e-3, 1e-3);
+      for (std::size_t e = 0; e < train.endCount(); ++e) r.force.push_back(train.carEnd(e).longitudinal_force);
+      for (std::size_t i = 0; i < train.carCount(); ++i)
+        for (int d : {0, 1, 2}) r.acc.push_back(train.car(i).a()(d));
+    }
+    return r;
+  };
+  const Record ref = run("scheme: monolithic\nintegrator: {method: bdf, rtol: 1.0e-7, atol_displacement: 1.0e-10, atol_velocity: 1.0e-8, max_step: 2.5e-4}\n");
+  auto error = [](const std::vector<double>& x, const std::vector<double>& y) {
+    double d = 0, peak = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) d = std::max(d, std::abs(x[i] - y[i])), peak = std::max(peak, std::abs(y[i]));
+    return d / peak;
+  };
+  std::vector<double> ef, ea;
+  for (const char* step : {"2.5e-4", "1.25e-4"}) {
+    const Record z = run(std::string("scheme: cyclic\npartitions: 2\nintegrator: {method: zhai, step: ") + step + "}\n");
+    ef.push_back(error(z.force, ref.force));
+    ea.push_back(error(z.acc, ref.acc));
+    std::printf("zhai %s s vs whole-train BDF: car-end force %.3e, carbody acceleration %.3e of their peaks\n", step, ef.back(), ea.back());
+  }
+  // The explicit prediction makes the car-by-car sweep exact within a step, so what is left is
+  // Zhai's own error: on the carbody it follows the wheels' ≈ 200 Hz Hertz bounce (ωΔt ≈ 0.3 at
+  // 0.25 ms), a few 1e-4 of the peak (the single car shows the same, test_integrators); the car
+  // ends (≤ 3 Hz) far less. Bounds 1e-3 and 2e-3, and the error shrinks with the step
+  // (halving it must remove at least 30 %; the BDF reference at rtol 1e-7 sits well below).
+  EXPECT_LT(ef[0], 1e-3);
+  EXPECT_LT(ea[0], 2e-3);
+  EXPECT_LT(ef[1], 0.7 * ef[0]);
+  EXPECT_LT(ea[1], 0.7 * ea[0]);
+}
