@@ -1,6 +1,7 @@
 #include "subsystems/vehicle/car_model.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <stdexcept>
 
@@ -64,7 +65,9 @@ CarDescription describeCar(const CarTypeConfig& c, const std::string& key) {
   CarDescription d;
   d.name = c.name;
   d.floor_height = c.floor_height;
-  d.floor_points = {c.bogie_semi_spacing, -c.bogie_semi_spacing};
+  // Over the bogie centres and at mid-car (EN 12299's measuring positions; the first vertical
+  // bending of a flexible carbody is largest at mid-car).
+  d.floor_points = {c.bogie_semi_spacing, 0.0, -c.bogie_semi_spacing};
   const double L = c.bogie_semi_spacing, a = c.semi_wheelbase;
   auto body = [](const std::string& name, bool ws, const BodyConfig& b, double x0) {
     return CarBody{name, ws, b.mass, {b.inertia[0], b.inertia[1], b.inertia[2]}, x0, b.height};
@@ -114,7 +117,59 @@ CarDescription describeCar(const CarTypeConfig& c, const std::string& key) {
   };
   place(c.primary, "primary", true);
   place(c.secondary, "secondary", false);
+  if (c.flexible_carbody) attachFlexibleCarbody(d, *c.flexible_carbody, key);
   return d;
+}
+
+void attachFlexibleCarbody(CarDescription& d, const FlexibleCarbodyConfig& modes, const std::string& key) {
+  const std::string k = key + ".flexible_carbody";
+  if (const std::string e = modes.consistencyError(); !e.empty()) bad(k + "." + e.substr(0, e.find(':')), e.substr(e.find(':') + 2));
+  const CarBody& cb = d.bodies[d.carbody];
+  FlexibleCarbody f = placeFlexibleCarbody(modes, cb.height);
+  auto carCoordinates = [&](const Vec3& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%.4g, %.4g, %.4g]", p[0] + cb.x0, p[1], p[2] + cb.height);
+    return std::string(buf);
+  };
+  auto find = [&](const Vec3& p, const std::string& what) {
+    const int j = f.pointAt(p, modes.tolerance);
+    if (j < 0)
+      bad(k + ".points", "the modal file '" + modes.name + "' has no point at " + what + " (car coordinates " + carCoordinates(p) +
+                             " m, within " + std::to_string(modes.tolerance) + " m)");
+    return j;
+  };
+  for (auto& e : d.elements) {
+    if (e.upper == d.carbody) e.flex_upper = find(e.p_upper, "the carbody attachment of " + e.name);
+    if (e.lower == d.carbody) e.flex_lower = find(e.p_lower, "the carbody attachment of " + e.name);
+    const int j = e.upper == d.carbody ? e.flex_upper : e.flex_lower;
+    if (e.law.type == ElementType::kAntiRollBar && j >= 0 && !f.has_rotation[static_cast<std::size_t>(j)])
+      bad(k + ".modes", "point '" + f.point_names[static_cast<std::size_t>(j)] + "' carries the anti-roll bar " + e.name +
+                            ": its mode shapes need rotations");
+  }
+  f.floor.clear();
+  for (double x : d.floor_points)
+    f.floor.push_back(find({x - cb.x0, 0.0, d.floor_height - cb.height}, "the floor point x = " + std::to_string(x) + " m"));
+  d.flexible = std::move(f);
+}
+
+std::string flexibleCarbodyMismatch(const CarTypeConfig& config) {
+  if (!config.flexible_carbody || !config.flexible_carbody->consistencyError().empty()) return {};
+  CarTypeConfig rigid = config;
+  rigid.flexible_carbody.reset();
+  CarDescription d;
+  try {
+    d = describeCar(rigid, "car");
+  } catch (const InputError&) {
+    return {};  // reported by describeCar itself
+  }
+  try {
+    attachFlexibleCarbody(d, *config.flexible_carbody, "car");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    const std::string prefix = "car.flexible_carbody.";
+    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
+  }
+  return {};
 }
 
 CarModel::CarModel(CarDescription description, const WheelRailContactModel& contact, CarOptions options)
@@ -137,8 +192,27 @@ CarModel::CarModel(CarDescription description, const WheelRailContactModel& cont
     if (e.lower < 0 || e.lower >= n || e.upper < 0 || e.upper >= n || e.lower == e.upper)
       throw InputError(d_.name + "." + e.name + ": connects unknown or identical bodies");
     if (e.law.type == ElementType::kSeriesDamper || e.law.type == ElementType::kAirSpring) e.state = internal_++;
+    const int np = d_.flexible ? static_cast<int>(d_.flexible->position.size()) : 0;
+    if (e.flex_lower >= np || e.flex_upper >= np || (e.flex_lower >= 0 && e.lower != d_.carbody) || (e.flex_upper >= 0 && e.upper != d_.carbody))
+      throw InputError(d_.name + "." + e.name + ": names a point of the flexible carbody it does not attach to");
+  }
+  if (d_.flexible) {
+    const FlexibleCarbody& fx = *d_.flexible;
+    for (int k = 0; k < fx.modeCount(); ++k)
+      if (!(fx.omega[k] > 0) || !(fx.zeta[k] >= 0) || !(fx.modal_mass[k] > 0))
+        throw InputError(d_.name + ".flexible_carbody." + fx.mode_names[k] + ": frequency and modal mass must be > 0, damping ratio >= 0");
+    if (fx.floor.size() != d_.floor_points.size()) throw InputError(d_.name + ".flexible_carbody: the floor points are not placed on the modes");
   }
   computeStatics();
+  // The preloads' projection on the modes: η = 0 is the statically deflected carbody.
+  static_modal_force_.assign(static_cast<std::size_t>(modeCount()), 0.0);
+  for (const auto& e : d_.elements)
+    for (int j : {e.flex_upper, e.flex_lower}) {
+      if (j < 0) continue;
+      const double sign = j == e.flex_upper ? 1.0 : -1.0;
+      for (int k = 0; k < modeCount(); ++k)
+        static_modal_force_[k] += sign * e.preload * d_.flexible->displacement[static_cast<std::size_t>(j * modeCount() + k)][2];
+    }
 }
 
 double CarModel::totalMass() const {
@@ -207,6 +281,7 @@ CarWorkspace CarModel::makeWorkspace() const {
   ws.contact.resize(wheelsets_.size());
   ws.motion.resize(wheelsets_.size());
   ws.element_force.resize(d_.elements.size());
+  ws.modal_force.resize(static_cast<std::size_t>(modeCount()));
   return ws;
 }
 
@@ -267,35 +342,57 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
   // Rotation the attachments see (a wheelset's axleboxes do not spin).
   auto attachRot = [&](int i) { return Vec3{q[6 * i + 3], d_.bodies[i].wheelset ? 0.0 : q[6 * i + 4], q[6 * i + 5]}; };
   auto attachRate = [&](int i) { return Vec3{v[6 * i + 3], d_.bodies[i].wheelset ? 0.0 : v[6 * i + 4], v[6 * i + 5]}; };
-  auto pointMotion = [&](int i, const Vec3& P, Vec3& u, Vec3& du) {
+  // Flexible carbody: modal coordinates η after the bodies' DOFs; point j moves by Σ Φ_k(j) η_k.
+  const FlexibleCarbody* flex = d_.flexible ? &*d_.flexible : nullptr;
+  const int nm = modeCount();
+  const double* eta = q + 6 * n;
+  const double* deta = v + 6 * n;
+  for (double& Q : ws.modal_force) Q = 0.0;
+  auto pointMotion = [&](int i, const Vec3& P, int j, Vec3& u, Vec3& du) {
     const CarWorkspace::Frame& F = ws.frames[i];
     const Vec3 rel{P[0], P[1], d_.bodies[i].height + P[2]};
     u = add(add(F.e, cross(F.dtheta, rel)), add(translation(i), cross(attachRot(i), P)));
     du = add(add(F.de, cross(F.ddtheta, rel)), add(rateT(i), cross(attachRate(i), P)));
+    if (j >= 0) u = add(u, flex->elastic(j, eta)), du = add(du, flex->elastic(j, deta));
   };
-  auto applyForce = [&](int i, const Vec3& P, const Vec3& force_car) {
+  auto applyForce = [&](int i, const Vec3& P, int j, const Vec3& force_car) {
     const CarWorkspace::Frame& F = ws.frames[i];
     const Vec3 f = sub(force_car, cross(F.dtheta, force_car));
     const Vec3 arm = add(P, cross(attachRot(i), P));
     const Vec3 m = cross(arm, f);
     auto& l = ws.suspension_load[i];
     for (int k = 0; k < 3; ++k) l[k] += f[k], l[3 + k] += m[k];
+    for (int k = 0; j >= 0 && k < nm; ++k) {  // generalised forces Φ_k·F
+      const Vec3& phi = flex->displacement[static_cast<std::size_t>(j * nm + k)];
+      ws.modal_force[k] += phi[0] * f[0] + phi[1] * f[1] + phi[2] * f[2];
+    }
+  };
+  // Roll of an element's end: the body's, plus the carbody point's elastic roll Σ Ψ_x,k η_k.
+  auto elasticRoll = [&](int j) {
+    double r = 0;
+    for (int k = 0; j >= 0 && k < nm; ++k) r += flex->rotation[static_cast<std::size_t>(j * nm + k)][0] * eta[k];
+    return r;
   };
 
   for (std::size_t k = 0; k < d_.elements.size(); ++k) {
     const PlacedElement& e = d_.elements[k];
     const SuspensionElementConfig& law = e.law;
     if (law.type == ElementType::kAntiRollBar) {
-      const double rel = (ws.frames[e.upper].dtheta[0] + q[6 * e.upper + 3]) - (ws.frames[e.lower].dtheta[0] + q[6 * e.lower + 3]);
+      const double rel = (ws.frames[e.upper].dtheta[0] + q[6 * e.upper + 3] + elasticRoll(e.flex_upper)) -
+                         (ws.frames[e.lower].dtheta[0] + q[6 * e.lower + 3] + elasticRoll(e.flex_lower));
       const double M = law.bar->moment(rel);
       ws.suspension_load[e.upper][3] += M;
       ws.suspension_load[e.lower][3] -= M;
+      for (int m = 0; m < nm; ++m) {  // generalised forces Ψ_x,k M
+        if (e.flex_upper >= 0) ws.modal_force[m] += flex->rotation[static_cast<std::size_t>(e.flex_upper * nm + m)][0] * M;
+        if (e.flex_lower >= 0) ws.modal_force[m] -= flex->rotation[static_cast<std::size_t>(e.flex_lower * nm + m)][0] * M;
+      }
       ws.element_force[k] = M;
       continue;
     }
     Vec3 ua, dua, ub, dub;
-    pointMotion(e.lower, e.p_lower, ua, dua);
-    pointMotion(e.upper, e.p_upper, ub, dub);
+    pointMotion(e.lower, e.p_lower, e.flex_lower, ua, dua);
+    pointMotion(e.upper, e.p_upper, e.flex_upper, ub, dub);
     const Vec3 d = sub(ub, ua), dd = sub(dub, dua);
     Vec3 F{};  // on the upper body, carbody-frame axes
     const int ax = static_cast<int>(law.axis);
@@ -327,8 +424,8 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
         break;
       case ElementType::kAntiRollBar: break;
     }
-    applyForce(e.upper, e.p_upper, F);
-    applyForce(e.lower, e.p_lower, scale(-1.0, F));
+    applyForce(e.upper, e.p_upper, e.flex_upper, F);
+    applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F));
   }
 
   // Wheel–rail contact of every wheelset in its own frame.
@@ -383,6 +480,13 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
       ws.holding_force = -b.mass * a[6 * i];
       a[6 * i] = 0.0;
     }
+  }
+  // Modal equations in the mean-axis frame (flexible_carbody.hpp: the rigid accelerations and
+  // gravity do not load the modes).
+  for (int k = 0; k < nm; ++k) {
+    ws.modal_force[k] -= static_modal_force_[k];
+    const double w = flex->omega[k];
+    a[6 * n + k] = ws.modal_force[k] / flex->modal_mass[k] - 2.0 * flex->zeta[k] * w * deta[k] - w * w * eta[k];
   }
 }
 

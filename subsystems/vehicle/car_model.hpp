@@ -35,12 +35,14 @@
 // The model holds no state (one model per car type, shared by every car of that type); the
 // state and a workspace live with each car.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "subsystems/line/alignment.hpp"
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/vehicle/car_type_config.hpp"
+#include "subsystems/vehicle/flexible_carbody.hpp"
 #include "subsystems/vehicle/wheel_rail_interface.hpp"
 
 namespace hstsim::vehicle {
@@ -63,6 +65,7 @@ struct PlacedElement {
   SuspensionElementConfig law;  // type, axis and force law
   int state = -1;              // internal state index (series damper stroke, air-spring reservoir), −1: none
   double preload = 0;          // N, static vertical force on the upper body (set by CarModel)
+  int flex_lower = -1, flex_upper = -1;  // point of the flexible carbody at that end, −1: rigid attachment
 };
 
 // The bodies and placed elements of one car type (or of any rigid multibody with at least one
@@ -74,11 +77,19 @@ struct CarDescription {
   double floor_height = 1.3;          // m, floor points over the bogie centres
   std::vector<double> floor_points;   // m, x of the floor points relative to the car centre
   int carbody = 0;                    // index of the body whose frame is the car's reference frame
+  // Flexible carbody (flexible_carbody.hpp): its modal coordinates follow the bodies' 6 DOF each
+  // in q, v, a; the elements' flex_lower/flex_upper name their points on it.
+  std::optional<FlexibleCarbody> flexible;
 };
 
 // The standard car: carbody, two bogie frames and four wheelsets, suspension mirrored from the
 // library description (car_type_config.hpp). Throws InputError with the key path for bad input.
 CarDescription describeCar(const CarTypeConfig& config, const std::string& key = "car");
+
+// Places the modal data on the carbody of d and finds the point of every carbody attachment
+// and floor point (within the file's tolerance). Throws InputError at key.flexible_carbody
+// when one is missing, or when an anti-roll bar attaches at a point without rotations.
+void attachFlexibleCarbody(CarDescription& d, const FlexibleCarbodyConfig& modes, const std::string& key);
 
 // The car runs at the prescribed constant speed: the longitudinal DOF of the reference body (the
 // carbody) is held — the traction, or the neighbouring cars through the couplers, supply the
@@ -106,6 +117,7 @@ struct CarWorkspace {
   std::vector<WheelsetForces> contact;                 // per wheelset
   std::vector<WheelsetMotion> motion;                  // per wheelset (as handed to the contact)
   std::vector<double> element_force;                   // per element: force along its axis (1-D), vertical (spring_damper, air_spring) or moment (anti_roll_bar)
+  std::vector<double> modal_force;                     // per carbody mode: generalised suspension force Σ Φ_k·F (static part removed)
   double holding_force = 0;                            // N: longitudinal force holding the carbody at the prescribed speed
 };
 
@@ -115,7 +127,9 @@ class CarModel {
 
   const CarDescription& description() const { return d_; }
   int bodyCount() const { return static_cast<int>(d_.bodies.size()); }
-  int dofCount() const { return 6 * bodyCount(); }
+  // 6 per body, then the flexible carbody's modal coordinates.
+  int dofCount() const { return 6 * bodyCount() + modeCount(); }
+  int modeCount() const { return d_.flexible ? d_.flexible->modeCount() : 0; }
   int internalCount() const { return internal_; }
   const std::vector<int>& wheelsets() const { return wheelsets_; }  // body indices
   double staticWheelLoad(int wheelset, int side) const { return static_load_[2 * wheelset + side]; }
@@ -142,6 +156,7 @@ class CarModel {
   int internal_ = 0;
   std::vector<int> wheelsets_;
   std::vector<double> static_load_, static_approach_;
+  std::vector<double> static_modal_force_;  // Q_k,static: the preloads projected on the modes
 };
 
 }  // namespace hstsim::vehicle

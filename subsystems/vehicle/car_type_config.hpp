@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hstsim/core/schema.hpp"
+#include "subsystems/vehicle/flexible_carbody.hpp"
 #include "subsystems/vehicle/force_elements.hpp"
 
 namespace hstsim::vehicle {
@@ -61,6 +62,11 @@ struct SuspensionElementConfig {
   void visit(V& v);
 };
 
+struct CarTypeConfig;
+// "" when the car type has no flexible carbody or its modal file has a point at every carbody
+// attachment point and floor point; else what is missing (car_model.cpp).
+std::string flexibleCarbodyMismatch(const CarTypeConfig& config);
+
 struct CarTypeConfig {
   std::string name = "car";
   BodyConfig carbody;
@@ -71,6 +77,7 @@ struct CarTypeConfig {
   double floor_height = 1.3;         // m, above the rail top: the carbody floor points (over the bogie centres) for ride accelerations
   std::vector<SuspensionElementConfig> primary;    // between a wheelset (lower) and its bogie frame (upper)
   std::vector<SuspensionElementConfig> secondary;  // between a bogie frame (lower) and the carbody (upper)
+  std::optional<FlexibleCarbodyConfig> flexible_carbody;  // absent: rigid carbody
 
   template <class V>
   void visit(V& v) {
@@ -84,7 +91,13 @@ struct CarTypeConfig {
     v.optional("floor_height", floor_height, {"m", "Height of the carbody floor points over the bogie centres (ride accelerations)"}, s::positive());
     v.list("primary", primary, {"", "Primary suspension of the leading wheelset of the front bogie, left side (mirrored to all axleboxes)"}, 1, true);
     v.list("secondary", secondary, {"", "Secondary suspension of the front bogie, left side (mirrored to both bogies and sides)"}, 1, true);
+    v.optionalSection("flexible_carbody", flexible_carbody,
+                      {"", "Flexible carbody by modal superposition: the modal file (usually `include: library/carbody_*_modes.yaml`); absent = rigid carbody"});
     v.check(bogie_semi_spacing > semi_wheelbase, "bogie_semi_spacing", "must exceed semi_wheelbase (the bogies may not overlap)");
+    if (flexible_carbody) {
+      const std::string e = flexibleCarbodyMismatch(*this);
+      v.check(e.empty(), "flexible_carbody", e);
+    }
   }
 };
 

@@ -37,8 +37,9 @@ StabilityResult linearStability(const CarModel& model, double V, double min_freq
     const double f = s.imag() / (2.0 * std::numbers::pi);
     const bool divergent = std::abs(s.imag()) < 1e-9 && s.real() > 1e-6;
     if (!divergent && !(f > min_frequency && f < max_frequency)) continue;  // each conjugate pair once; neutral and contact modes out
+    const int nb = model.bodyCount();
     double lateral = 0, total = 0;
-    for (int b = 0; b < n / 6; ++b)
+    for (int b = 0; b < nb; ++b)
       for (int k = 0; k < 6; ++k) {
         const double a2 = std::norm(es.eigenvectors()(6 * b + k, i));
         total += a2;
@@ -46,7 +47,11 @@ StabilityResult linearStability(const CarModel& model, double V, double min_freq
       }
     Eigenmode e{s, f, divergent ? -1.0 : -s.real() / std::abs(s), total > 0 ? lateral / total : 0.0, std::vector<double>(n, 0.0)};
     double energy = 0;
-    for (int b = 0; b < n / 6; ++b) {
+    for (int k = 6 * nb; k < n; ++k) {  // flexible carbody modes: modal mass × amplitude²
+      e.energy_share[k] = model.description().flexible->modal_mass[k - 6 * nb] * std::norm(es.eigenvectors()(k, i));
+      energy += e.energy_share[k];
+    }
+    for (int b = 0; b < nb; ++b) {
       const auto& body = model.description().bodies[b];
       for (int k = 0; k < 6; ++k) {
         if (body.wheelset && k == 4) continue;

@@ -1,5 +1,6 @@
 #include "subsystems/vehicle/vehicle.hpp"
 
+#include <algorithm>
 #include <span>
 
 namespace hstsim::vehicle {
@@ -17,7 +18,8 @@ Vehicle::Vehicle(std::string name, const VehicleConfig& config, const WheelRailC
     for (int w : model_->wheelsets()) q(6 * w + 1) = config.initial_lateral;
     cars_.back()->setInitialState(q, Vector::Zero(model_->dofCount()));
   }
-  row_.assign(static_cast<std::size_t>(model_->dofCount()), 0.0);
+  const std::size_t outputs = model_->description().flexible ? 2 * model_->description().flexible->outputs.size() : 0;
+  row_.assign(std::max(static_cast<std::size_t>(model_->dofCount()), outputs), 0.0);
 }
 
 void Vehicle::initialize(double t0) {
@@ -37,6 +39,8 @@ void Vehicle::declareOutputs(OutputRecorder& out) {
   std::vector<std::string> dofs, wheels, wheelsets;
   for (const auto& b : d.bodies)
     for (const char* q : {"x", "y", "z", "roll", "pitch", "yaw"}) dofs.push_back(b.name + "_" + q);
+  if (d.flexible)
+    for (const auto& m : d.flexible->mode_names) dofs.push_back("carbody_mode_" + m);
   for (int w : model_->wheelsets()) {
     wheelsets.push_back(d.bodies[w].name);
     wheels.push_back(d.bodies[w].name + "_left");
@@ -44,7 +48,7 @@ void Vehicle::declareOutputs(OutputRecorder& out) {
   }
   std::vector<std::string> floors, bogies;
   for (std::size_t i = 0; i < d.floor_points.size(); ++i) {
-    const std::string f = d.floor_points[i] >= 0 ? "front" : "rear";
+    const std::string f = d.floor_points[i] > 0 ? "front" : d.floor_points[i] < 0 ? "rear" : "centre";
     floors.push_back(f + "_longitudinal");
     floors.push_back(f + "_lateral");
     floors.push_back(f + "_vertical");
@@ -65,6 +69,13 @@ void Vehicle::declareOutputs(OutputRecorder& out) {
                                  "Carbody acceleration at the floor points over the bogie centres, relative to the track frame (longitudinal + forward, lateral + left, vertical + up)", floors});
     s.bogie_acc = out.declare({p + "bogie_lateral_acceleration", "m/s^2", "Lateral acceleration of each bogie frame's CoG relative to its track frame", bogies});
     s.holding = out.declare({p + "holding_force", "N", "Longitudinal force holding the carbody at the prescribed speed (traction + forward)", {"F"}});
+    s.stress = s.strain = -1;
+    if (d.flexible && !d.flexible->outputs.empty()) {
+      std::vector<std::string> points;
+      for (int j : d.flexible->outputs) points.push_back(d.flexible->point_names[static_cast<std::size_t>(j)]);
+      s.stress = out.declare({p + "carbody_stress", "Pa", "Dynamic stress at the carbody output points from the stress modes (about the static state)", points});
+      s.strain = out.declare({p + "carbody_strain", "-", "Dynamic strain at the carbody output points from the strain modes (about the static state)", points});
+    }
     series_.push_back(s);
   }
 }
@@ -101,6 +112,10 @@ void Vehicle::recordOutputs(OutputRecorder& out) {
       row_[3 * i] = a(6 * cb) + a(6 * cb + 4) * rz;
       row_[3 * i + 1] = a(6 * cb + 1) + a(6 * cb + 5) * rx - a(6 * cb + 3) * rz;
       row_[3 * i + 2] = a(6 * cb + 2) - a(6 * cb + 4) * rx;
+      if (d.flexible) {  // the elastic part Σ Φ_k(P) η̈_k
+        const Vec3 u = d.flexible->elastic(d.flexible->floor[i], a.data() + 6 * model_->bodyCount());
+        for (int c = 0; c < 3; ++c) row_[3 * i + c] += u[c];
+      }
     }
     out.record(s.carbody_acc, std::span<const double>(row_.data(), 3 * d.floor_points.size()));
     std::size_t nb = 0;
@@ -109,6 +124,17 @@ void Vehicle::recordOutputs(OutputRecorder& out) {
     out.record(s.bogie_acc, std::span<const double>(row_.data(), nb));
     row_[0] = ws.holding_force;
     out.record(s.holding, std::span<const double>(row_.data(), 1));
+    if (s.stress >= 0) {
+      const FlexibleCarbody& fx = *d.flexible;
+      const double* eta = c.q().data() + 6 * model_->bodyCount();
+      const std::size_t no = fx.outputs.size();
+      for (std::size_t o = 0; o < no; ++o) {
+        row_[o] = fx.stressAt(fx.outputs[o], eta);
+        row_[no + o] = fx.strainAt(fx.outputs[o], eta);
+      }
+      out.record(s.stress, std::span<const double>(row_.data(), no));
+      out.record(s.strain, std::span<const double>(row_.data() + no, no));
+    }
   }
 }
 

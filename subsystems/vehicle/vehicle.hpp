@@ -53,8 +53,10 @@ class Vehicle final : public Component {
   // of every body in its track frame), wheel_vertical_force Q and wheel_lateral_force Y (N, on
   // each wheel in its wheelset's track frame, Y + left), wheelset_lateral_force (N, Y_left +
   // Y_right), speed (m/s), carbody_acceleration (m/s², longitudinal, lateral and vertical at the floor points over the
-  // bogie centres, relative to the track frame: the quasi-static curving share V²/R − g·φ is not
-  // in it), bogie_lateral_acceleration (m/s², frame CoG), holding_force (N).
+  // bogie centres and at mid-car, relative to the track frame, with the flexible carbody's elastic
+  // part: the quasi-static curving share V²/R − g·φ is not in it), bogie_lateral_acceleration
+  // (m/s², frame CoG), holding_force (N); with a flexible carbody body_displacement ends with the
+  // modal coordinates, and carbody_stress (Pa) and carbody_strain (-) at its output points.
   void declareOutputs(OutputRecorder& out) override;
   void recordOutputs(OutputRecorder& out) override;
   void saveState(StateArchive& archive) const override;
@@ -65,7 +67,7 @@ class Vehicle final : public Component {
   std::unique_ptr<CarModel> model_;
   std::vector<std::unique_ptr<Car>> cars_;
   struct Series {
-    int chainage, speed, bodies, wheel_q, wheel_y, wheelset_y, carbody_acc, bogie_acc, holding;
+    int chainage, speed, bodies, wheel_q, wheel_y, wheelset_y, carbody_acc, bogie_acc, holding, stress, strain;
   };
   std::vector<Series> series_;
   std::vector<double> row_;

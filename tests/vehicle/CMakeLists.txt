@@ -38,3 +38,7 @@ hstsim_add_gtest(test_integrators
   SOURCES test_integrators.cpp
   LIBS hstsim_coupling hstsim_io
   LABELS validation)
+hstsim_add_gtest(test_flexible_carbody
+  SOURCES test_flexible_carbody.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)
