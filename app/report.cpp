@@ -225,6 +225,21 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
     c["carbody_acceleration"] = acc;
     c["sperling"] = sperling;
     c["comfort_nmv"] = nmv;
+    // Flexible carbody: dynamic stress and strain at its output points (about the static state).
+    for (const char* what : {"stress", "strain"}) {
+      const std::string key = std::string("carbody_") + what;
+      if (std::find(series.begin(), series.end(), p + key) == series.end()) continue;
+      const Eigen::MatrixXd m = r.read(p + key);
+      const auto points = r.columns(p + key);
+      const std::string unit = std::string(what) == "stress" ? "_Pa" : "";
+      nlohmann::json per_point = nlohmann::json::object();
+      for (Eigen::Index k = 0; k < m.cols(); ++k) {
+        const auto st = signal::windowStatistics(column(m, k));
+        per_point[points[static_cast<std::size_t>(k)]] = {{"max_abs" + unit, std::max(std::abs(st.max), std::abs(st.min))},
+                                                          {"rms" + unit, std::sqrt(st.std * st.std + st.mean * st.mean)}};
+      }
+      c[key] = per_point;
+    }
     // Bogie-frame lateral acceleration, low-passed (Chinese practice: ≤ 10 Hz; 8-10 m/s² for 6
     // consecutive cycles means hunting): the peak against 8 m/s² and the longest run of cycles
     // above it.

@@ -19,6 +19,16 @@ constexpr std::array<double, 8> kGlW = {0.1894506104550685, 0.1826034150449236, 
 
 }  // namespace
 
+std::string AlignmentConfig::geometryError() const {
+  try {
+    const Alignment line(*this);
+  } catch (const InputError& e) {
+    const std::string m = e.what(), prefix = "alignment.";
+    return m.rfind(prefix, 0) == 0 ? m.substr(prefix.size()) : m;
+  }
+  return {};
+}
+
 Alignment::Alignment(const AlignmentConfig& c) : start_(c.start), rail_distance_(c.rail_distance), vpi_(c.vertical) {
   if (!(c.rail_distance > 0)) bad("rail_distance", "must be > 0");
   const auto& e = c.elements;

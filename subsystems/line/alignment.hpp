@@ -61,6 +61,12 @@ struct AlignmentConfig {
   std::vector<AlignmentElement> elements;  // from the start on; empty = straight and level
   std::vector<VerticalPoint> vertical;     // ascending chainage; empty = level
 
+  // "" when the elements and vertical points make a line, else "<key>: <problem>" from the
+  // Alignment constructor (neighbouring transitions, transitions between curves of opposite
+  // hand, overlapping vertical curves, a cant as large as the rail distance): the reader reports
+  // it with file:line:column instead of the run failing after the case was accepted.
+  std::string geometryError() const;
+
   template <class V>
   void visit(V& v);
 };
@@ -113,6 +119,10 @@ void AlignmentConfig::visit(V& v) {
   for (std::size_t i = 1; i < vertical.size(); ++i) ascending = ascending && vertical[i].chainage > vertical[i - 1].chainage;
   v.check(ascending, "vertical", "chainages must be strictly ascending");
   v.check(vertical.size() != 1, "vertical", "needs at least two points (or none)");
+  if (ascending && vertical.size() != 1) {
+    const std::string e = geometryError();
+    v.check(e.empty(), e.rfind("vertical", 0) == 0 ? "vertical" : "elements", e);
+  }
 }
 
 }  // namespace hstsim::line

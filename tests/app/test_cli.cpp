@@ -279,6 +279,33 @@ TEST(Cli, VehicleRestartIsBitwiseIdenticalForBothIntegrators) {
   EXPECT_GE(car["derailment_coefficient_max"].get<double>(), car["derailment_coefficient_2m_max"].get<double>());
 }
 
+TEST(Cli, FlexibleCarbodyRestartsBitwiseAndReportsStresses) {
+  // The car with its flexible carbody (three modal DOFs in the state): kill -9 and restart give
+  // bitwise the uninterrupted run with both integrators; the report gives the floor
+  // accelerations at the three floor points and the stresses at the modal file's output points.
+  const std::string c = "cases/vehicle_short_flexible.yaml";
+  fs::path zhai_ref;
+  for (const std::string method : {"zhai", "bdf"}) {
+    const std::string set = " --set vehicle.integrator.method=" + method;
+    const fs::path ref = scratch("flex_ref_" + method), killed = scratch("flex_kill_" + method);
+    ASSERT_EQ(runHstsim("run " + c + set + " -q -o '" + ref.string() + "'").code, 0);
+    if (method == "zhai") zhai_ref = ref;
+    EXPECT_EQ(runHstsim("run " + c + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
+    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+    ASSERT_EQ(kr.code, 0) << kr.err;
+    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  }
+  const Result r = runHstsim("report '" + (zhai_ref / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto car = nlohmann::json::parse(r.out)["cars"][0];
+  for (const char* point : {"front_vertical", "centre_vertical", "rear_vertical"}) EXPECT_TRUE(car["carbody_acceleration"].contains(point)) << point;
+  ASSERT_TRUE(car.contains("carbody_stress"));
+  for (const char* point : {"sill_left_mid", "sill_right_mid", "roof_mid", "sill_left_front_bogie"}) {
+    EXPECT_GT(car["carbody_stress"][point]["max_abs_Pa"].get<double>(), 0.0) << point;
+    EXPECT_GE(car["carbody_stress"][point]["max_abs_Pa"].get<double>(), car["carbody_stress"][point]["rms_Pa"].get<double>()) << point;
+  }
+}
+
 TEST(Cli, PantographCatenaryRestartThreadsAndReport) {
   // The pantograph–catenary case checkpoints and restarts like every run: kill -9 at step 350
   // (between the checkpoints at 200 and 400) and a restart give bitwise the results of the
