@@ -31,3 +31,26 @@ TEST(CarAllocation, ZhaiStepsDoNotAllocate) {
   car.advanceTo(0.05);
   EXPECT_EQ(hstsim_test_allocations.load(), before);
 }
+
+TEST(CarAllocation, FlexibleCarbodyStepsDoNotAllocate) {
+  // The same with the flexible carbody of the library's modal file (three modes).
+  namespace vh = hstsim::vehicle;
+  const auto cfg = vehicle_test::crh380aContact();
+  const hstsim::wheel_rail::TableVehicleContact contact(cfg);
+  auto type = vehicle_test::readCarType("cases/library/vehicle_crh380a.yaml");
+  vh::FlexibleCarbodyConfig modes;
+  hstsim::io::readConfig(hstsim::io::ConfigTree::load(vehicle_test::sourcePath("cases/library/carbody_crh380a_modes.yaml")), modes);
+  type.flexible_carbody = modes;
+  const vh::CarModel model(vh::describeCar(type), contact);
+  ASSERT_EQ(model.modeCount(), 3);
+  const hstsim::line::Alignment line(hstsim::line::AlignmentConfig{});
+  hstsim::line::IrregularityConfig ic;
+  ic.length = 400.0;
+  const auto irregularity = hstsim::line::TrackIrregularity::generate(ic);
+  vh::Car car("car", model, line, &irregularity, 100.0, 97.2, vh::CarIntegratorSettings{});
+  car.initialize(0.0);
+  car.advanceTo(1e-3);
+  const long before = hstsim_test_allocations.load();
+  car.advanceTo(0.05);
+  EXPECT_EQ(hstsim_test_allocations.load(), before);
+}

@@ -211,6 +211,55 @@ TEST(FlexibleCarbody, StiffModesReproduceTheRigidCar) {
   }
 }
 
+TEST(FlexibleCarbody, StiffModesRunLikeTheRigidCar) {
+  // The time-domain rigid limit: the CRH380A-like car at 350 km/h on TB/T 3352 irregularities
+  // (seed 7, 1 s, Zhai 0.1 ms) with its modal file's frequencies × 30 (280–485 Hz, ωΔt ≤ 0.3)
+  // against the rigid car. The modes then follow the suspension forces quasi-statically, their
+  // share of the floor accelerations ≈ (f/f_k)² of the ≤ 15 Hz content: the rms of every floor
+  // acceleration within 1 %.
+  const auto cfg = vehicle_test::crh380aContact();
+  const wr::TableVehicleContact contact(cfg);
+  auto type = vehicle_test::readCarType("cases/library/vehicle_crh380a.yaml");
+  const vh::CarModel rigid(vh::describeCar(type), contact);
+  type.flexible_carbody = exampleModes();
+  for (auto& m : type.flexible_carbody->modes) m.frequency *= 30.0;
+  const vh::CarModel stiff(vh::describeCar(type), contact);
+  const hstsim::line::Alignment line(hstsim::line::AlignmentConfig{});
+  hstsim::line::IrregularityConfig ic;
+  ic.seed = 7;
+  ic.length = 300.0;
+  const auto irregularity = hstsim::line::TrackIrregularity::generate(ic);
+  auto floorRms = [&](const vh::CarModel& model) {
+    vh::Car car("car", model, line, &irregularity, 50.0, 97.2222222222222, vh::CarIntegratorSettings{}, 0.0, 20.0);
+    car.initialize(0.0);
+    const auto& d = model.description();
+    std::vector<double> sum(6, 0.0);
+    int n = 0;
+    for (int k = 1; k <= 1000; ++k) {
+      car.advanceTo(k * 1e-3);
+      if (k <= 300) continue;  // the irregularity's fade-in
+      const auto& a = car.a();
+      for (std::size_t i = 0; i < d.floor_points.size() && i < 3; ++i) {
+        const double rx = d.floor_points[i], rz = d.floor_height - d.bodies[0].height;
+        double ay = a(1) + a(5) * rx - a(3) * rz, az = a(2) - a(4) * rx;
+        if (d.flexible) {
+          const vh::Vec3 u = d.flexible->elastic(d.flexible->floor[i], a.data() + 6 * model.bodyCount());
+          ay += u[1], az += u[2];
+        }
+        sum[2 * i] += ay * ay, sum[2 * i + 1] += az * az;
+      }
+      ++n;
+    }
+    for (double& x : sum) x = std::sqrt(x / n);
+    return sum;
+  };
+  const auto r = floorRms(rigid), s = floorRms(stiff);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    std::printf("floor %zu %s: rigid rms %.5f, stiff flexible %.5f m/s2\n", i / 2, i % 2 ? "vertical" : "lateral", r[i], s[i]);
+    EXPECT_NEAR(s[i], r[i], 0.01 * r[i]) << i;
+  }
+}
+
 TEST(FlexibleCarbody, TheCarSeesItsModesInItsEigenvalues) {
   // The shipped modal file on the CRH380A-like car, linearised at 1 m/s (the linear-stability
   // path sees the modal DOFs). First with only the vertical secondary stage (air springs and
