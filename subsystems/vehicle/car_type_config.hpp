@@ -74,7 +74,7 @@ struct CarTypeConfig {
   BodyConfig wheelset;
   double bogie_semi_spacing = 8.75;  // m, car centre to bogie centre
   double semi_wheelbase = 1.25;      // m, bogie centre to axle
-  double floor_height = 1.3;         // m, above the rail top: the carbody floor points (over the bogie centres) for ride accelerations
+  double floor_height = 1.3;         // m, above the rail top: the carbody floor points (over the bogie centres and at mid-car) for ride accelerations
   std::vector<SuspensionElementConfig> primary;    // between a wheelset (lower) and its bogie frame (upper)
   std::vector<SuspensionElementConfig> secondary;  // between a bogie frame (lower) and the carbody (upper)
   std::optional<FlexibleCarbodyConfig> flexible_carbody;  // absent: rigid carbody
@@ -88,7 +88,7 @@ struct CarTypeConfig {
     v.section("wheelset", wheelset, {"", "Wheelset (each of the four); height = the wheel radius; Iyy is the spin inertia"}, true);
     v.required("bogie_semi_spacing", bogie_semi_spacing, {"m", "Half the distance between the bogie centres"}, s::positive());
     v.required("semi_wheelbase", semi_wheelbase, {"m", "Half the bogie wheelbase"}, s::positive());
-    v.optional("floor_height", floor_height, {"m", "Height of the carbody floor points over the bogie centres (ride accelerations)"}, s::positive());
+    v.optional("floor_height", floor_height, {"m", "Height of the carbody floor points (over the bogie centres and at mid-car) for the ride accelerations"}, s::positive());
     v.list("primary", primary, {"", "Primary suspension of the leading wheelset of the front bogie, left side (mirrored to all axleboxes)"}, 1, true);
     v.list("secondary", secondary, {"", "Secondary suspension of the front bogie, left side (mirrored to both bogies and sides)"}, 1, true);
     v.optionalSection("flexible_carbody", flexible_carbody,
