@@ -245,23 +245,34 @@ TEST(Cli, WheelRailContactEvaluatesOneWheelsetState) {
   EXPECT_NE(bad.err.find("--model"), std::string::npos) << bad.err;
 }
 
+// kill -9 at step 350 (between the checkpoints at 200 and 400) and a restart give bitwise the
+// uninterrupted run, with Zhai's method and with CVODE BDF; returns the Zhai reference run's
+// directory (empty after a failed run).
+static fs::path expectVehicleRestartsBitwise(const std::string& case_file, const std::string& tag) {
+  fs::path zhai_ref;
+  for (const std::string method : {"zhai", "bdf"}) {
+    const std::string set = " --set vehicle.integrator.method=" + method;
+    const fs::path ref = scratch(tag + "_ref_" + method), killed = scratch(tag + "_kill_" + method);
+    const Result rr = runHstsim("run " + case_file + set + " -q -o '" + ref.string() + "'");
+    EXPECT_EQ(rr.code, 0) << rr.err;
+    if (rr.code != 0) return {};
+    if (method == "zhai") zhai_ref = ref;
+    EXPECT_EQ(runHstsim("run " + case_file + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
+    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+    EXPECT_EQ(kr.code, 0) << kr.err;
+    if (kr.code != 0) return {};
+    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  }
+  return zhai_ref;
+}
+
 TEST(Cli, VehicleRestartIsBitwiseIdenticalForBothIntegrators) {
   // The vehicle checkpoints and restarts like every component: kill -9 at step 350 (between the
   // checkpoints at 200 and 400) and a restart give bitwise the results of the uninterrupted run,
   // with Zhai's explicit method (its history A_{n-1} is in the checkpoint) and with CVODE BDF
   // (re-initialised at every segment boundary in both runs).
-  const std::string c = "cases/vehicle_short.yaml";
-  fs::path zhai_ref;
-  for (const std::string method : {"zhai", "bdf"}) {
-    const std::string set = " --set vehicle.integrator.method=" + method;
-    const fs::path ref = scratch("veh_ref_" + method), killed = scratch("veh_kill_" + method);
-    ASSERT_EQ(runHstsim("run " + c + set + " -q -o '" + ref.string() + "'").code, 0);
-    if (method == "zhai") zhai_ref = ref;
-    EXPECT_EQ(runHstsim("run " + c + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
-    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
-    ASSERT_EQ(kr.code, 0) << kr.err;
-    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
-  }
+  const fs::path zhai_ref = expectVehicleRestartsBitwise("cases/vehicle_short.yaml", "veh");
+  if (zhai_ref.empty()) return;
   // The report's list `cars`, one object per car with the indices of docs/validation.md.
   const Result r = runHstsim("report '" + (zhai_ref / "results.h5").string() + "' --json");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -283,18 +294,8 @@ TEST(Cli, FlexibleCarbodyRestartsBitwiseAndReportsStresses) {
   // The car with its flexible carbody (three modal DOFs in the state): kill -9 and restart give
   // bitwise the uninterrupted run with both integrators; the report gives the floor
   // accelerations at the three floor points and the stresses at the modal file's output points.
-  const std::string c = "cases/vehicle_short_flexible.yaml";
-  fs::path zhai_ref;
-  for (const std::string method : {"zhai", "bdf"}) {
-    const std::string set = " --set vehicle.integrator.method=" + method;
-    const fs::path ref = scratch("flex_ref_" + method), killed = scratch("flex_kill_" + method);
-    ASSERT_EQ(runHstsim("run " + c + set + " -q -o '" + ref.string() + "'").code, 0);
-    if (method == "zhai") zhai_ref = ref;
-    EXPECT_EQ(runHstsim("run " + c + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
-    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
-    ASSERT_EQ(kr.code, 0) << kr.err;
-    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
-  }
+  const fs::path zhai_ref = expectVehicleRestartsBitwise("cases/vehicle_short_flexible.yaml", "flex");
+  if (zhai_ref.empty()) return;
   const Result r = runHstsim("report '" + (zhai_ref / "results.h5").string() + "' --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto car = nlohmann::json::parse(r.out)["cars"][0];
