@@ -163,7 +163,7 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
     const double speed = (s(s.rows() - 1, 0) - s(0, 0)) / (t(t.rows() - 1, 0) - t(0, 0));
     // EN 14363: Y/Q as the 2 m sliding mean of the running distance.
     const auto window = static_cast<std::size_t>(std::max<long>(1, std::lround(2.0 / std::max(speed, 1e-9) * fs)));
-    double yq_max = 0, yq2_max = 0, unload_max = 0, h_max = 0, axle_load = 0;
+    double yq_max = 0, yq2_max = 0, yq2_p9985 = 0, unload_max = 0, h_max = 0, axle_load = 0;
     std::string yq_wheel, unload_wheel;
     nlohmann::json per_wheel = nlohmann::json::array();
     for (Eigen::Index w = 0; w < Q.cols(); ++w) {
@@ -180,6 +180,8 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
                            {"derailment_coefficient_2m_max", m2}, {"wheel_unloading_max", un}});
       if (m1 > yq_max) yq_max = m1, yq_wheel = wheels[static_cast<std::size_t>(w)];
       yq2_max = std::max(yq2_max, m2);
+      // EN 14363: the 2 m means' 0.15 % extremes rejected (their 99.85 % percentile).
+      if (!yq2.empty()) yq2_p9985 = std::max(yq2_p9985, signal::percentile(yq2, 99.85));
       if (un > unload_max) unload_max = un, unload_wheel = wheels[static_cast<std::size_t>(w)];
     }
     // Wheelset lateral force H and its limit 0.85 (10 + P0/3) kN, P0 the static axle load in kN.
@@ -189,6 +191,21 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
       axle_load = std::max(axle_load, per_wheel[2 * w]["static_load_N"].get<double>() + per_wheel[2 * w + 1]["static_load_N"].get<double>());
     }
     const double h_limit = 0.85 * (10.0 + axle_load / 1e3 / 3.0) * 1e3;
+    // EN 14363 (the sheet §7): ΣY_2m ≤ α (10 + 2Q0/3) kN, α = 1 (passenger vehicles), Q0 the static
+    // wheel load = half the axle load: the 2 m sliding mean of H, its max and 99.85 % percentile;
+    // running stability from the sliding rms of H over 100 m, band-passed at f0 ± 2 Hz, against
+    // (10 + P0/3)/2 kN.
+    const auto window100 = static_cast<std::size_t>(std::max<long>(1, std::lround(100.0 / std::max(speed, 1e-9) * fs)));
+    double h2_max = 0, h2_p9985 = 0, h_rms = 0, h_f0 = 0;
+    for (Eigen::Index w = 0; w < H.cols(); ++w) {
+      const auto h = signal::lowpassZeroPhase(column(H, w), fs, ev.force_lowpass);
+      std::vector<double> habs = vehicle::slidingMean(h, window);
+      for (double& v : habs) v = std::abs(v);
+      if (!habs.empty()) h2_max = std::max(h2_max, *std::max_element(habs.begin(), habs.end())), h2_p9985 = std::max(h2_p9985, signal::percentile(habs, 99.85));
+      const vehicle::SlidingRmsStability st = vehicle::slidingRmsStability(column(H, w), fs, window100);
+      if (st.rms_max > h_rms) h_rms = st.rms_max, h_f0 = st.frequency;
+    }
+    const double sum_y_limit = (10.0 + axle_load / 1e3 / 3.0) * 1e3;
     c.update({{"speed_m_s", speed},
               {"wheels", per_wheel},
               {"derailment_coefficient_max", yq_max},
@@ -198,6 +215,13 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
               {"wheel_unloading_max_wheel", unload_wheel},
               {"wheelset_lateral_force_max_N", h_max},
               {"wheelset_lateral_force_limit_N", h_limit},
+              {"derailment_coefficient_2m_p99_85", yq2_p9985},
+              {"guiding_force_sum_2m_max_N", h2_max},
+              {"guiding_force_sum_2m_p99_85_N", h2_p9985},
+              {"guiding_force_sum_2m_limit_N", sum_y_limit},
+              {"stability_guiding_force_rms_max_N", h_rms},
+              {"stability_guiding_force_rms_limit_N", 0.5 * sum_y_limit},
+              {"stability_frequency_Hz", h_f0},
               {"static_axle_load_N", axle_load}});
     // Carbody floor accelerations (peak, rms) and Sperling's index at each floor point.
     const Eigen::MatrixXd a = r.read(p + "carbody_acceleration");
@@ -252,6 +276,19 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
       cycles = std::max(cycles, st.max_consecutive_cycles);
     }
     c["bogie_lateral_acceleration_max_m_s2"] = bogie;
+    // EN 14363 simplified method: sliding rms of the bogie frame's lateral acceleration over 100 m,
+    // f0 ± 2 Hz, against (12 − m+/5)/2 m/s², m+ the bogie mass (frame and two wheelsets) in t.
+    double bogie_rms = 0, bogie_f0 = 0;
+    for (Eigen::Index k = 0; k < b.cols(); ++k) {
+      const vehicle::SlidingRmsStability st = vehicle::slidingRmsStability(column(b, k), fs, window100);
+      if (st.rms_max > bogie_rms) bogie_rms = st.rms_max, bogie_f0 = st.frequency;
+    }
+    c["stability_bogie_acceleration_rms_max_m_s2"] = bogie_rms;
+    c["stability_bogie_frequency_Hz"] = bogie_f0;
+    if (cfg.vehicle) {
+      const double bogie_mass_t = (cfg.vehicle->car.bogie_frame.mass + 2.0 * cfg.vehicle->car.wheelset.mass) / 1e3;
+      c["stability_bogie_acceleration_rms_limit_m_s2"] = 0.5 * (12.0 - bogie_mass_t / 5.0);
+    }
     // Ramp-down: the nonlinear critical speed (the whole record, the start included).
     if (cfg.vehicle && cfg.vehicle->deceleration > 0.0) {
       const Eigen::MatrixXd q = r.read(p + "body_displacement"), v = r.read(p + "speed");

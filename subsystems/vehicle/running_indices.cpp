@@ -164,6 +164,31 @@ std::vector<double> slidingMean(std::span<const double> x, std::size_t window) {
   return out;
 }
 
+SlidingRmsStability slidingRmsStability(std::span<const double> x, double sample_rate, std::size_t window, double f0, double f_min,
+                                        double f_max) {
+  if (x.size() < 16) throw std::invalid_argument("slidingRmsStability: needs at least 16 samples");
+  if (!(sample_rate > 0.0) || window == 0) throw std::invalid_argument("slidingRmsStability: needs a sample rate > 0 and a window");
+  SlidingRmsStability r;
+  if (f0 > 0.0) {
+    r.frequency = f0;
+  } else {
+    const std::size_t segment = std::min(x.size(), static_cast<std::size_t>(std::lround(4.0 * sample_rate)));
+    const signal::PowerSpectrum p = signal::welchPsd(x, sample_rate, segment);
+    double best = -1.0;
+    for (std::size_t k = 0; k < p.frequency_hz.size(); ++k)
+      if (p.frequency_hz[k] >= f_min && p.frequency_hz[k] <= f_max && p.psd[k] > best) best = p.psd[k], r.frequency = p.frequency_hz[k];
+    if (best < 0.0) throw std::invalid_argument("slidingRmsStability: no PSD line in [f_min, f_max] (record too short)");
+  }
+  const double lo = std::max(r.frequency - 2.0, 0.1 * r.frequency), hi = r.frequency + 2.0;
+  if (!(hi < 0.5 * sample_rate)) throw std::invalid_argument("slidingRmsStability: f0 + 2 Hz must lie below the Nyquist frequency");
+  const std::vector<double> band = signal::bandpassZeroPhase(x, sample_rate, lo, hi, 2);
+  std::vector<double> square(band.size());
+  for (std::size_t i = 0; i < band.size(); ++i) square[i] = band[i] * band[i];
+  const std::vector<double> mean = slidingMean(square, std::min(window, square.size()));
+  for (double m : mean) r.rms_max = std::max(r.rms_max, std::sqrt(m));
+  return r;
+}
+
 BogieStability bogieFrameStability(std::span<const double> a_lateral, double sample_rate, double limit,
                                    std::size_t cycles_required, double lowpass_hz) {
   if (a_lateral.empty()) throw std::invalid_argument("bogieFrameStability: empty acceleration series");

@@ -87,6 +87,22 @@ struct BogieStability {
 BogieStability bogieFrameStability(std::span<const double> a_lateral, double sample_rate, double limit = 8.0,
                                    std::size_t cycles_required = 6, double lowpass_hz = 10.0);
 
+// EN 14363's sliding-rms running-stability criterion (its normal method on the sum of the
+// guiding forces ΣY of a wheelset, its simplified method on the bogie frame's lateral
+// acceleration): the signal band-passed at f0 ± 2 Hz — f0 the instability frequency, taken here
+// as the peak of the Welch PSD (4 s Hann segments, or the whole record when shorter) within
+// [f_min, f_max] unless given — by a zero-phase Butterworth of order 2 (4 poles, forward and
+// backward), then the rms over every full window of `window` samples (the standard's 100 m of
+// running distance; one window over the whole record when it is shorter). The limits, [recall]:
+// (ΣY)_rms,lim = (10 + P0/3)/2 kN (P0 the static axle load in kN), (ÿ+)_rms,lim = (12 − m+/5)/2
+// m/s² (m+ the bogie mass in t).
+struct SlidingRmsStability {
+  double frequency = 0;  // Hz, f0
+  double rms_max = 0;    // max of the sliding rms, in the signal's unit
+};
+SlidingRmsStability slidingRmsStability(std::span<const double> x, double sample_rate, std::size_t window, double f0 = 0.0,
+                                        double f_min = 1.0, double f_max = 12.0);
+
 // Ramp-down method of the nonlinear critical speed: the car decelerates slowly from a speed at
 // which it hunts; hunting is taken to persist while some wheelset's lateral displacement, over a
 // sliding window of `window` samples, has an amplitude (half its peak-to-peak range) of at least

@@ -281,8 +281,16 @@ TEST(Cli, VehicleRestartIsBitwiseIdenticalForBothIntegrators) {
   const auto& car = j["cars"][0];
   for (const char* key : {"name", "speed_m_s", "wheels", "derailment_coefficient_max", "derailment_coefficient_2m_max", "wheel_unloading_max",
                           "wheelset_lateral_force_max_N", "wheelset_lateral_force_limit_N", "carbody_acceleration", "sperling", "comfort_nmv",
-                          "bogie_lateral_acceleration_max_m_s2"})
+                          "bogie_lateral_acceleration_max_m_s2", "derailment_coefficient_2m_p99_85", "guiding_force_sum_2m_max_N",
+                          "guiding_force_sum_2m_p99_85_N", "guiding_force_sum_2m_limit_N", "stability_guiding_force_rms_max_N",
+                          "stability_guiding_force_rms_limit_N", "stability_bogie_acceleration_rms_max_m_s2",
+                          "stability_bogie_acceleration_rms_limit_m_s2"})
     EXPECT_TRUE(car.contains(key)) << key;
+  // EN 14363's limits: ΣY_2m ≤ 10 + P0/3 kN and its stability rms limit half of it; (12 − m+/5)/2
+  // with the bogie mass m+ = 2280 + 2 · 1901.8 kg.
+  EXPECT_NEAR(car["guiding_force_sum_2m_limit_N"].get<double>(), 10e3 + car["static_axle_load_N"].get<double>() / 3, 1e-6);
+  EXPECT_NEAR(car["stability_bogie_acceleration_rms_limit_m_s2"].get<double>(), 0.5 * (12.0 - 6.0836 / 5.0), 1e-9);
+  EXPECT_GE(car["derailment_coefficient_2m_max"].get<double>(), car["derailment_coefficient_2m_p99_85"].get<double>());
   EXPECT_EQ(car["wheels"].size(), 8u);
   EXPECT_NEAR(car["speed_m_s"].get<double>(), 97.2222222222222, 1e-9);
   // The static axle load is the car's weight over its four axles (straight track, mean load).

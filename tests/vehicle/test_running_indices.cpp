@@ -182,3 +182,34 @@ TEST(RunningSafety, BogieFrameStabilityCountsConsecutiveCycles) {
   b = bogieFrameStability(burst(9.0, 0.8), fs);
   EXPECT_FALSE(b.unstable);
 }
+
+TEST(RunningSafety, SlidingRmsStabilityFindsTheInstabilityAndItsRms) {
+  // EN 14363's sliding rms: a 6 Hz oscillation of amplitude 2 with a 20 Hz one of amplitude 3,
+  // 20 s at 500 Hz. f0 is the PSD peak (4 s segments: 0.25 Hz lines, 6 Hz is one); the band-pass
+  // 4–8 Hz (order 2, zero-phase: gain |H|² = 1/(1 + x⁴), x = (W² − W1 W2)/(W (W2 − W1)),
+  // W = tan(πf/fs)) keeps 0.99923 of the 6 Hz wave and 0.0022 of the 20 Hz one, so the rms is
+  // 2 · 0.99923/√2 (the 20 Hz residue adds 2e-6 in quadrature). 0.5 %: the filter's start-up at
+  // the record's ends, inside the first and last windows.
+  const double fs = 500.0, T = 20.0;
+  std::vector<double> x(static_cast<std::size_t>(T * fs));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) / fs;
+    x[i] = 2.0 * std::sin(2 * std::numbers::pi * 6.0 * t) + 3.0 * std::sin(2 * std::numbers::pi * 20.0 * t);
+  }
+  auto W = [&](double f) { return std::tan(std::numbers::pi * f / fs); };
+  const double w = W(6.0), w1 = W(4.0), w2 = W(8.0), r = (w * w - w1 * w2) / (w * (w2 - w1));
+  const double gain = 1.0 / (1.0 + std::pow(r, 4));
+  const std::size_t window = static_cast<std::size_t>(2.0 * fs);  // 100 m at 50 m/s
+  const SlidingRmsStability s = slidingRmsStability(x, fs, window);
+  EXPECT_DOUBLE_EQ(s.frequency, 6.0);
+  EXPECT_NEAR(s.rms_max, 2.0 * gain / std::sqrt(2.0), 0.005 * std::sqrt(2.0));
+  // A growing oscillation: amplitude 0 → 4 over the record; the largest window is the last,
+  // rms² = mean of (4t/T)²/2 over its 2 s = (16/2)(T³ − (T − 2)³)/(3 · 2 T²).
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) / fs;
+    x[i] = 4.0 * t / T * std::sin(2 * std::numbers::pi * 6.0 * t);
+  }
+  const double expected = std::sqrt(8.0 * (T * T * T - std::pow(T - 2.0, 3)) / (6.0 * T * T)) * gain;
+  const SlidingRmsStability g = slidingRmsStability(x, fs, window, 6.0);
+  EXPECT_NEAR(g.rms_max, expected, 0.01 * expected);  // 1 %: the end effect of the filter on the last window
+}
