@@ -32,6 +32,9 @@
 // stiff vertical spring per wheel) and applied as constant preloads; each wheel's Hertz approach
 // under its static load is part of the contact reference (WheelsetMotion::static_approach).
 //
+// A flexible carbody (flexible_carbody.hpp) adds its modal coordinates after the bodies' DOFs:
+// the carbody's attachment points move with them and the suspension forces load them.
+//
 // The model holds no state (one model per car type, shared by every car of that type); the
 // state and a workspace live with each car.
 #include <array>
