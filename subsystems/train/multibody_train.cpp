@@ -109,7 +109,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
     boundaries_.push_back(std::move(B));
   }
   std::size_t rows = 1;
-  for (const auto& car : cars_) rows = std::max(rows, static_cast<std::size_t>(car->model().dofCount()));
+  for (const auto& car : cars_) rows = std::max(rows, vehicle::carSeriesRowSize(car->model()));
   row_.assign(std::max(rows, ends_.size()), 0.0);
   if (c.scheme == MultibodyScheme::kMonolithic) {
     whole_ = std::make_unique<WholeTrainSystem>(*this);

@@ -1,9 +1,16 @@
 #include "subsystems/vehicle/car_outputs.hpp"
 
+#include <algorithm>
 #include <span>
 #include <string>
 
 namespace hstsim::vehicle {
+
+std::size_t carSeriesRowSize(const CarModel& model) {
+  const auto& d = model.description();
+  const std::size_t outputs = d.flexible ? 2 * d.flexible->outputs.size() : 0;
+  return std::max({static_cast<std::size_t>(model.dofCount()), outputs, 3 * d.floor_points.size(), 2 * model.wheelsets().size()});
+}
 
 CarSeries declareCarSeries(OutputRecorder& out, const Car& car) {
   const CarModel& model = car.model();
@@ -11,6 +18,8 @@ CarSeries declareCarSeries(OutputRecorder& out, const Car& car) {
   std::vector<std::string> dofs, wheels, wheelsets;
   for (const auto& b : d.bodies)
     for (const char* q : {"x", "y", "z", "roll", "pitch", "yaw"}) dofs.push_back(b.name + "_" + q);
+  if (d.flexible)
+    for (const auto& m : d.flexible->mode_names) dofs.push_back("carbody_mode_" + m);
   for (int w : model.wheelsets()) {
     wheelsets.push_back(d.bodies[w].name);
     wheels.push_back(d.bodies[w].name + "_left");
@@ -18,7 +27,7 @@ CarSeries declareCarSeries(OutputRecorder& out, const Car& car) {
   }
   std::vector<std::string> floors, bogies;
   for (std::size_t i = 0; i < d.floor_points.size(); ++i) {
-    const std::string f = d.floor_points[i] >= 0 ? "front" : "rear";
+    const std::string f = d.floor_points[i] > 0 ? "front" : d.floor_points[i] < 0 ? "rear" : "centre";
     floors.push_back(f + "_longitudinal");
     floors.push_back(f + "_lateral");
     floors.push_back(f + "_vertical");
@@ -37,6 +46,12 @@ CarSeries declareCarSeries(OutputRecorder& out, const Car& car) {
                                "Carbody acceleration at the floor points over the bogie centres, relative to the track frame (longitudinal + forward, lateral + left, vertical + up)", floors});
   s.bogie_acc = out.declare({p + "bogie_lateral_acceleration", "m/s^2", "Lateral acceleration of each bogie frame's CoG relative to its track frame", bogies});
   s.holding = out.declare({p + "holding_force", "N", "Longitudinal force holding the carbody at the prescribed speed (traction + forward)", {"F"}});
+  if (d.flexible && !d.flexible->outputs.empty()) {
+    std::vector<std::string> points;
+    for (int j : d.flexible->outputs) points.push_back(d.flexible->point_names[static_cast<std::size_t>(j)]);
+    s.stress = out.declare({p + "carbody_stress", "Pa", "Dynamic stress at the carbody output points from the stress modes (about the static state)", points});
+    s.strain = out.declare({p + "carbody_strain", "-", "Dynamic strain at the carbody output points from the strain modes (about the static state)", points});
+  }
   return s;
 }
 
@@ -70,6 +85,10 @@ void recordCarSeries(OutputRecorder& out, const Car& c, const CarSeries& s, std:
     row[3 * i] = a(6 * cb) + a(6 * cb + 4) * rz;
     row[3 * i + 1] = a(6 * cb + 1) + a(6 * cb + 5) * rx - a(6 * cb + 3) * rz;
     row[3 * i + 2] = a(6 * cb + 2) - a(6 * cb + 4) * rx;
+    if (d.flexible) {  // the elastic part Σ Φ_k(P) η̈_k
+      const Vec3 u = d.flexible->elastic(d.flexible->floor[i], a.data() + 6 * model.bodyCount());
+      for (int k = 0; k < 3; ++k) row[3 * i + static_cast<std::size_t>(k)] += u[static_cast<std::size_t>(k)];
+    }
   }
   out.record(s.carbody_acc, std::span<const double>(row.data(), 3 * d.floor_points.size()));
   std::size_t nb = 0;
@@ -78,6 +97,17 @@ void recordCarSeries(OutputRecorder& out, const Car& c, const CarSeries& s, std:
   out.record(s.bogie_acc, std::span<const double>(row.data(), nb));
   row[0] = ws.holding_force;
   out.record(s.holding, std::span<const double>(row.data(), 1));
+  if (s.stress >= 0) {
+    const FlexibleCarbody& fx = *d.flexible;
+    const double* eta = c.q().data() + 6 * model.bodyCount();
+    const std::size_t no = fx.outputs.size();
+    for (std::size_t o = 0; o < no; ++o) {
+      row[o] = fx.stressAt(fx.outputs[o], eta);
+      row[no + o] = fx.strainAt(fx.outputs[o], eta);
+    }
+    out.record(s.stress, std::span<const double>(row.data(), no));
+    out.record(s.strain, std::span<const double>(row.data() + no, no));
+  }
 }
 
 }  // namespace hstsim::vehicle

@@ -2,11 +2,14 @@
 // The result series of one car, the same for a car on its own (Vehicle) and for every car of a
 // train (train::MultibodyTrain), so that `hstsim report` computes the same indices for each.
 // Under <car name>/: chainage (m), speed (m/s), body_displacement (m, rad: x y z roll pitch yaw
-// of every body in its track frame), wheel_vertical_force Q and wheel_lateral_force Y (N, on
-// each wheel in its wheelset's track frame, Y + left), wheelset_lateral_force (N, Y_left +
-// Y_right), carbody_acceleration (m/s², longitudinal, lateral and vertical at the floor points
-// over the bogie centres, relative to the track frame: the quasi-static curving share
-// V²/R − g·φ is not in it), bogie_lateral_acceleration (m/s², frame CoG), holding_force (N).
+// of every body in its track frame; with a flexible carbody followed by the modal coordinates),
+// wheel_vertical_force Q and wheel_lateral_force Y (N, on each wheel in its wheelset's track
+// frame, Y + left), wheelset_lateral_force (N, Y_left + Y_right), carbody_acceleration (m/s²,
+// longitudinal, lateral and vertical at the floor points over the bogie centres and at mid-car,
+// relative to the track frame, with the flexible carbody's elastic part: the quasi-static
+// curving share V²/R − g·φ is not in it), bogie_lateral_acceleration (m/s², frame CoG),
+// holding_force (N); with a flexible carbody carbody_stress (Pa) and carbody_strain (-) at its
+// output points.
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
@@ -16,10 +19,14 @@ namespace hstsim::vehicle {
 
 struct CarSeries {
   int chainage = -1, speed = -1, bodies = -1, wheel_q = -1, wheel_y = -1, wheelset_y = -1, carbody_acc = -1, bogie_acc = -1, holding = -1;
+  int stress = -1, strain = -1;  // flexible carbody with output points
 };
 
+// The scratch row recordCarSeries needs for a car of this model.
+std::size_t carSeriesRowSize(const CarModel& model);
+
 CarSeries declareCarSeries(OutputRecorder& out, const Car& car);
-// row: scratch of at least the car's DOF count (no allocation per record).
+// row: scratch of at least carSeriesRowSize (no allocation per record).
 void recordCarSeries(OutputRecorder& out, const Car& car, const CarSeries& series, std::vector<double>& row);
 
 }  // namespace hstsim::vehicle

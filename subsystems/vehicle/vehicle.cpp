@@ -1,5 +1,6 @@
 #include "subsystems/vehicle/vehicle.hpp"
 
+#include <algorithm>
 #include <span>
 
 #include "subsystems/vehicle/car_outputs.hpp"
@@ -19,7 +20,7 @@ Vehicle::Vehicle(std::string name, const VehicleConfig& config, const WheelRailC
     for (int w : model_->wheelsets()) q(6 * w + 1) = config.initial_lateral;
     cars_.back()->setInitialState(q, Vector::Zero(model_->dofCount()));
   }
-  row_.assign(static_cast<std::size_t>(model_->dofCount()), 0.0);
+  row_.assign(carSeriesRowSize(*model_), 0.0);
 }
 
 void Vehicle::initialize(double t0) {

@@ -245,23 +245,34 @@ TEST(Cli, WheelRailContactEvaluatesOneWheelsetState) {
   EXPECT_NE(bad.err.find("--model"), std::string::npos) << bad.err;
 }
 
+// kill -9 at step 350 (between the checkpoints at 200 and 400) and a restart give bitwise the
+// uninterrupted run, with Zhai's method and with CVODE BDF; returns the Zhai reference run's
+// directory (empty after a failed run).
+static fs::path expectVehicleRestartsBitwise(const std::string& case_file, const std::string& tag) {
+  fs::path zhai_ref;
+  for (const std::string method : {"zhai", "bdf"}) {
+    const std::string set = " --set vehicle.integrator.method=" + method;
+    const fs::path ref = scratch(tag + "_ref_" + method), killed = scratch(tag + "_kill_" + method);
+    const Result rr = runHstsim("run " + case_file + set + " -q -o '" + ref.string() + "'");
+    EXPECT_EQ(rr.code, 0) << rr.err;
+    if (rr.code != 0) return {};
+    if (method == "zhai") zhai_ref = ref;
+    EXPECT_EQ(runHstsim("run " + case_file + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
+    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+    EXPECT_EQ(kr.code, 0) << kr.err;
+    if (kr.code != 0) return {};
+    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  }
+  return zhai_ref;
+}
+
 TEST(Cli, VehicleRestartIsBitwiseIdenticalForBothIntegrators) {
   // The vehicle checkpoints and restarts like every component: kill -9 at step 350 (between the
   // checkpoints at 200 and 400) and a restart give bitwise the results of the uninterrupted run,
   // with Zhai's explicit method (its history A_{n-1} is in the checkpoint) and with CVODE BDF
   // (re-initialised at every segment boundary in both runs).
-  const std::string c = "cases/vehicle_short.yaml";
-  fs::path zhai_ref;
-  for (const std::string method : {"zhai", "bdf"}) {
-    const std::string set = " --set vehicle.integrator.method=" + method;
-    const fs::path ref = scratch("veh_ref_" + method), killed = scratch("veh_kill_" + method);
-    ASSERT_EQ(runHstsim("run " + c + set + " -q -o '" + ref.string() + "'").code, 0);
-    if (method == "zhai") zhai_ref = ref;
-    EXPECT_EQ(runHstsim("run " + c + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
-    const Result kr = runHstsim("restart '" + killed.string() + "' -q");
-    ASSERT_EQ(kr.code, 0) << kr.err;
-    expectIdenticalResults(ref / "results.h5", killed / "results.h5");
-  }
+  const fs::path zhai_ref = expectVehicleRestartsBitwise("cases/vehicle_short.yaml", "veh");
+  if (zhai_ref.empty()) return;
   // The report's list `cars`, one object per car with the indices of docs/validation.md.
   const Result r = runHstsim("report '" + (zhai_ref / "results.h5").string() + "' --json");
   ASSERT_EQ(r.code, 0) << r.err;
@@ -270,13 +281,38 @@ TEST(Cli, VehicleRestartIsBitwiseIdenticalForBothIntegrators) {
   const auto& car = j["cars"][0];
   for (const char* key : {"name", "speed_m_s", "wheels", "derailment_coefficient_max", "derailment_coefficient_2m_max", "wheel_unloading_max",
                           "wheelset_lateral_force_max_N", "wheelset_lateral_force_limit_N", "carbody_acceleration", "sperling", "comfort_nmv",
-                          "bogie_lateral_acceleration_max_m_s2"})
+                          "bogie_lateral_acceleration_max_m_s2", "derailment_coefficient_2m_p99_85", "guiding_force_sum_2m_max_N",
+                          "guiding_force_sum_2m_p99_85_N", "guiding_force_sum_2m_limit_N", "stability_guiding_force_rms_max_N",
+                          "stability_guiding_force_rms_limit_N", "stability_bogie_acceleration_rms_max_m_s2",
+                          "stability_bogie_acceleration_rms_limit_m_s2"})
     EXPECT_TRUE(car.contains(key)) << key;
+  // EN 14363's limits: ΣY_2m ≤ 10 + P0/3 kN and its stability rms limit half of it; (12 − m+/5)/2
+  // with the bogie mass m+ = 2280 + 2 · 1901.8 kg.
+  EXPECT_NEAR(car["guiding_force_sum_2m_limit_N"].get<double>(), 10e3 + car["static_axle_load_N"].get<double>() / 3, 1e-6);
+  EXPECT_NEAR(car["stability_bogie_acceleration_rms_limit_m_s2"].get<double>(), 0.5 * (12.0 - 6.0836 / 5.0), 1e-9);
+  EXPECT_GE(car["derailment_coefficient_2m_max"].get<double>(), car["derailment_coefficient_2m_p99_85"].get<double>());
   EXPECT_EQ(car["wheels"].size(), 8u);
   EXPECT_NEAR(car["speed_m_s"].get<double>(), 97.2222222222222, 1e-9);
   // The static axle load is the car's weight over its four axles (straight track, mean load).
   EXPECT_NEAR(car["static_axle_load_N"].get<double>(), (40840.0 + 2 * 2280.0 + 4 * 1901.8) * 9.81 / 4, 0.01 * 130e3);
   EXPECT_GE(car["derailment_coefficient_max"].get<double>(), car["derailment_coefficient_2m_max"].get<double>());
+}
+
+TEST(Cli, FlexibleCarbodyRestartsBitwiseAndReportsStresses) {
+  // The car with its flexible carbody (three modal DOFs in the state): kill -9 and restart give
+  // bitwise the uninterrupted run with both integrators; the report gives the floor
+  // accelerations at the three floor points and the stresses at the modal file's output points.
+  const fs::path zhai_ref = expectVehicleRestartsBitwise("cases/vehicle_short_flexible.yaml", "flex");
+  if (zhai_ref.empty()) return;
+  const Result r = runHstsim("report '" + (zhai_ref / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto car = nlohmann::json::parse(r.out)["cars"][0];
+  for (const char* point : {"front_vertical", "centre_vertical", "rear_vertical"}) EXPECT_TRUE(car["carbody_acceleration"].contains(point)) << point;
+  ASSERT_TRUE(car.contains("carbody_stress"));
+  for (const char* point : {"sill_left_mid", "sill_right_mid", "roof_mid", "sill_left_front_bogie"}) {
+    EXPECT_GT(car["carbody_stress"][point]["max_abs_Pa"].get<double>(), 0.0) << point;
+    EXPECT_GE(car["carbody_stress"][point]["max_abs_Pa"].get<double>(), car["carbody_stress"][point]["rms_Pa"].get<double>()) << point;
+  }
 }
 
 TEST(Cli, PantographCatenaryRestartThreadsAndReport) {
