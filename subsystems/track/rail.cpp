@@ -9,34 +9,43 @@
 namespace hstsim::track {
 
 Rail::Rail(std::string name, const RailConfig& config)
-    : Component(std::move(name)), model_(config),
-      integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)) {
+    : Component(std::move(name)), model_(config) {
+  if (config.stepping == RailStepping::kModeGroups)
+    stepper_ = std::make_unique<RailModalStepper>(this->name(), model_, config.integrator.max_step);
+  else
+    integrator_ = std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator);
   points_ = config.output_points;
   if (points_.empty()) points_.push_back(model_.windowStart() + 0.5 * config.window_length);
 }
 
 void Rail::initialize(double t0) {
   const Vector zero = Vector::Zero(model_.dofCount());
-  integrator_->reinit(t0, zero, zero, integrator_->consistentAcceleration(t0, zero, zero));
+  if (stepper_) stepper_->reinit(t0, zero, zero);
+  else integrator_->reinit(t0, zero, zero, integrator_->consistentAcceleration(t0, zero, zero));
 }
 
 void Rail::resetState(double t, const Vector& q, const Vector& v) {
   if (q.size() != model_.dofCount() || v.size() != model_.dofCount())
     throw std::invalid_argument("Rail::resetState: state size differs from the model's " + std::to_string(model_.dofCount()));
-  integrator_->reinit(t, q, v, integrator_->consistentAcceleration(t, q, v));
+  if (stepper_) stepper_->reinit(t, q, v);
+  else integrator_->reinit(t, q, v, integrator_->consistentAcceleration(t, q, v));
 }
 
 void Rail::shiftWindow(double t, int supports) {
   Vector q, v;
-  model_.shiftWindow(supports, integrator_->displacement(), integrator_->velocity(), q, v);
+  model_.shiftWindow(supports, displacement(), velocity(), q, v);
   resetState(t, q, v);
 }
 
 void Rail::beginSegment(double t) {
-  integrator_->restart(t);
+  if (stepper_) stepper_->restart(t);
+  else integrator_->restart(t);
 }
 
-void Rail::advance(double t, double h) { integrator_->advanceTo(t + h); }
+void Rail::advance(double t, double h) {
+  if (stepper_) stepper_->advanceTo(t + h);
+  else integrator_->advanceTo(t + h);
+}
 
 void Rail::declareOutputs(OutputRecorder& out) {
   std::vector<std::string> cols;
@@ -84,7 +93,8 @@ void Rail::recordOutputs(OutputRecorder& out) {
 void Rail::saveState(StateArchive& archive) const {
   const std::string p = name() + "/";
   archive.putReal(p + "window_start", model_.windowStart());
-  integrator_->saveState(archive, p);
+  if (stepper_) stepper_->saveState(archive, p);
+  else integrator_->saveState(archive, p);
 }
 
 void Rail::loadState(const StateArchive& archive) {
@@ -98,7 +108,8 @@ void Rail::loadState(const StateArchive& archive) {
       model_.shiftWindow(static_cast<int>(supports), zero, zero, q, v);
     }
   }
-  integrator_->loadState(archive, p);
+  if (stepper_) stepper_->loadState(archive, p);
+  else integrator_->loadState(archive, p);
 }
 
 }  // namespace hstsim::track

@@ -8,6 +8,7 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "subsystems/track/rail_modal.hpp"
+#include "subsystems/track/rail_stepper.hpp"
 
 namespace hstsim::track {
 
@@ -25,15 +26,11 @@ class Rail final : public Component {
   void setSupportBaseMotion(int rail, std::span<const SupportBaseMotion> all) { model_.setSupportBaseMotion(rail, all); }
 
   // Outputs of the current state.
-  RailPointMotion railMotion(int rail, double x) const {
-    return model_.railMotion(rail, x, integrator_->displacement(), integrator_->velocity());
-  }
+  RailPointMotion railMotion(int rail, double x) const { return model_.railMotion(rail, x, displacement(), velocity()); }
   FastenerForce fastenerForce(int rail, std::size_t support) const {
-    return model_.fastenerForce(rail, support, integrator_->displacement(), integrator_->velocity());
+    return model_.fastenerForce(rail, support, displacement(), velocity());
   }
-  void fastenerForces(int rail, std::span<FastenerForce> out) const {
-    model_.fastenerForces(rail, integrator_->displacement(), integrator_->velocity(), out);
-  }
+  void fastenerForces(int rail, std::span<FastenerForce> out) const { model_.fastenerForces(rail, displacement(), velocity(), out); }
 
   // Restarts from an arbitrary modal state at t (e.g. projected from the previous window of
   // a sliding window), with the consistent acceleration of the current inputs.
@@ -54,16 +51,20 @@ class Rail final : public Component {
   // name/time, name/q, name/v, name/a.
   void saveState(StateArchive& archive) const override;
   void loadState(const StateArchive& archive) override;
-  IntegratorStatistics statistics() const override { return integrator_->statistics(); }
+  IntegratorStatistics statistics() const override { return stepper_ ? stepper_->statistics() : integrator_->statistics(); }
 
-  Eigen::Map<const Vector> displacement() const { return integrator_->displacement(); }
-  Eigen::Map<const Vector> velocity() const { return integrator_->velocity(); }
-  Eigen::Map<const Vector> acceleration() const { return integrator_->acceleration(); }
-  double time() const { return integrator_->time(); }
+  Eigen::Map<const Vector> displacement() const { return stepper_ ? stepper_->displacement() : integrator_->displacement(); }
+  Eigen::Map<const Vector> velocity() const { return stepper_ ? stepper_->velocity() : integrator_->velocity(); }
+  Eigen::Map<const Vector> acceleration() const { return stepper_ ? stepper_->acceleration() : integrator_->acceleration(); }
+  double time() const { return stepper_ ? stepper_->time() : integrator_->time(); }
+  // The mode-group stepper (stepping: mode_groups), else nullptr.
+  const RailModalStepper* stepper() const { return stepper_.get(); }
 
  private:
   RailModal model_;
+  // One of the two: the SUNDIALS integrator (stepping: implicit) or the mode-group stepper.
   std::unique_ptr<StructuralIntegrator> integrator_;
+  std::unique_ptr<RailModalStepper> stepper_;
   std::vector<double> points_;
   int series_w_ = -1, series_v_ = -1, series_phi_ = -1, series_fmax_ = -1, series_wmin_ = -1, series_start_ = -1;
   std::vector<double> row_;

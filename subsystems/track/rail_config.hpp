@@ -109,6 +109,12 @@ struct RailModes {
 // (damping) per iteration at 0.1 ms steps — it still converges to the same implicit solution.
 enum class FastenerCoupling { kMatrix, kSums };
 
+// How the rail modes are integrated in time. implicit: the SUNDIALS integrator of
+// `integrator`. mode_groups: RailModalStepper (rail_stepper.hpp) — the groups of modes the
+// evenly spaced fasteners couple, each stepped by an L-stable SDIRK2 as one precomputed linear
+// map over the fixed step integrator.max_step; needs fastener_coupling: sums.
+enum class RailStepping { kImplicit, kModeGroups };
+
 struct RailConfig {
   double window_length = 60.0;     // m, length of the modelled (simply supported) rail window
   double start = 0.0;              // m, chainage of the window's first end
@@ -122,6 +128,7 @@ struct RailConfig {
   FastenerSet fasteners;
   RailModes modes;
   FastenerCoupling fastener_coupling = FastenerCoupling::kMatrix;
+  RailStepping stepping = RailStepping::kImplicit;
   std::vector<double> output_points{};  // m, chainages where rail deflection is recorded; empty = window centre
   // Rail deflections are ~1e-4 m and the modes reach kHz: tighter tolerances and a 0.1 ms
   // step limit than the bridge's defaults [chosen].
@@ -151,6 +158,8 @@ struct RailConfig {
     v.section("modes", modes, {"", "Modal truncation per direction"});
     v.choice("fastener_coupling", fastener_coupling, {{"matrix", FastenerCoupling::kMatrix}, {"sums", FastenerCoupling::kSums}},
              {"-", "matrix: fasteners in K and C (dense modal blocks); sums: fastener forces summed in the load, O(modes x supports) (subsystems/track README, Cost)"});
+    v.choice("stepping", stepping, {{"implicit", RailStepping::kImplicit}, {"mode_groups", RailStepping::kModeGroups}},
+             {"-", "implicit: the SUNDIALS integrator below; mode_groups: the mode groups the evenly spaced fasteners couple, each stepped by an L-stable SDIRK2 as one fixed linear map, fixed step integrator.max_step (needs fastener_coupling: sums; subsystems/track README)"});
     v.optional("output_points", output_points, {"m", "Chainages where rail deflections are recorded (empty: window centre)"});
     v.section("integrator", integrator, {"", "SUNDIALS settings of the rail integrator"});
   }

@@ -324,10 +324,20 @@ ground_motion::GroundState RailModal::groundState(RailDirection d, double x, dou
 }
 
 void RailModal::appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const {
-  const double pi = std::numbers::pi;
   for (int r = 0; r < 2; ++r)
     if (has_base_motion_[r]) f.segment(r * per_rail_, per_rail_) += base_force_[r];
   if (config_.fastener_coupling == FastenerCoupling::kSums) addFastenerSums(q, v, f);
+  addGroundAndWheelLoads(t, f);
+}
+
+void RailModal::inputLoad(double t, Vector& f) const {
+  for (int r = 0; r < 2; ++r)
+    if (has_base_motion_[r]) f.segment(r * per_rail_, per_rail_) += base_force_[r];
+  addGroundAndWheelLoads(t, f);
+}
+
+void RailModal::addGroundAndWheelLoads(double t, Vector& f) const {
+  const double pi = std::numbers::pi;
   for (int d = 0; d < 2; ++d) {
     if (!ground_[d]) continue;
     // −∫ m a_g(x, t) sin(a_k ξ) dx by the midpoint rule over the supports (one per spacing).

@@ -95,6 +95,15 @@ class RailModal final : public SecondOrderSystem {
   // forces of the fastener bases' motion (held constant between calls of the setter).
   // Does not allocate.
   void appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const override;
+  // The part of appliedLoad that does not depend on the rail state: base motion, ground
+  // inertia and wheel loads (added to f). For RailModalStepper, which has the fasteners in its
+  // own block matrices. Does not allocate.
+  void inputLoad(double t, Vector& f) const;
+  // Adds the rail-side fastener forces of the state (q, v), −Φᵀ(k·Φq + c·Φq̇) per direction
+  // (with the lateral–torsion coupling), through the support sums. Does not allocate.
+  void addFastenerSums(VectorCRef q, VectorCRef v, Vector& f) const;
+  // Support × mode matrix Φ_sk = sin(a_k ξ_s) of a direction.
+  const Matrix& supportModes(RailDirection d) const { return phi_[static_cast<int>(d)]; }
 
   // Inputs. setLoads copies into storage reserved by reserveLoads (no allocation once reserved).
   void reserveLoads(std::size_t n) { loads_.reserve(n); }
@@ -175,7 +184,7 @@ class RailModal final : public SecondOrderSystem {
  private:
   void assemble();
   void updateBaseForce(int rail);
-  void addFastenerSums(VectorCRef q, VectorCRef v, Vector& f) const;
+  void addGroundAndWheelLoads(double t, Vector& f) const;
   void checkInput() const;
 
   RailConfig config_;

@@ -24,6 +24,10 @@ struct TrackRailSettings {
   RailModes modes;
   // [chosen] sums: at track lengths the dense modal blocks dominate the cost (README, Cost).
   FastenerCoupling fastener_coupling = FastenerCoupling::kSums;
+  // [chosen] mode_groups: the fasteners exactly, no Newton iteration, 6× cheaper than the
+  // SUNDIALS integrator at track lengths (docs/performance.md); needs the rail window in whole
+  // support cells, which railConfig() gives.
+  RailStepping stepping = RailStepping::kModeGroups;
   IntegratorSettings integrator = defaultIntegrator();
   std::vector<double> output_points;
 
@@ -43,6 +47,8 @@ struct TrackRailSettings {
     v.section("modes", modes, {"", "Modal truncation per direction (frequency cut-offs)"});
     v.choice("fastener_coupling", fastener_coupling, {{"matrix", FastenerCoupling::kMatrix}, {"sums", FastenerCoupling::kSums}},
              {"-", "matrix: fasteners in the rails' K and C (dense modal blocks); sums: fastener forces summed in the load, O(modes x supports)"});
+    v.choice("stepping", stepping, {{"implicit", RailStepping::kImplicit}, {"mode_groups", RailStepping::kModeGroups}},
+             {"-", "implicit: the SUNDIALS integrator below; mode_groups: the mode groups the evenly spaced fasteners couple, each stepped by an L-stable SDIRK2 as one fixed linear map, fixed step integrator.max_step (needs fastener_coupling: sums; subsystems/track README)"});
     v.optional("output_points", output_points, {"m", "Chainages where rail deflections are recorded (empty: window centre)"});
     v.section("integrator", integrator, {"", "SUNDIALS settings of the rail integrator"});
   }
@@ -129,9 +135,13 @@ struct TrackConfig {
     s.mesh.elements_width = 4;
     return s;
   }
+  // SDIRK2 [chosen]: at the 0.5 ms exchange interval the staggered exchange, not the table,
+  // sets the error (measured against 25 µs: rail history 1.27 % of its peak with SDIRK2, 1.28 %
+  // with ESDIRK3; docs/validation.md), and it needs 2 stage solves instead of 3.
   static IntegratorSettings defaultIntegrator() {
     IntegratorSettings s;
     s.method = IntegrationMethod::kSdirk;
+    s.table = DirkTable::kSdirk2;
     s.max_step = 5e-4;
     return s;
   }
@@ -139,18 +149,26 @@ struct TrackConfig {
   double slabPitch() const { return slab.length + slab_gap; }
   double windowLength() const { return slab_count * slabPitch(); }
   double slabStart(int j) const { return start + j * slabPitch(); }
-  // The rails' configuration derived from the slabs.
+  // The rails' configuration derived from the slabs: n_s = slab_count × seats supports, the
+  // window n_s cells of one spacing, each centred on its seat, so it starts half a spacing
+  // before the first seat (in the middle of the joint for centred seats: start − slab_gap/2)
+  // and every support sits half a spacing into its cell. Then the support samples of the rail
+  // modes are the DST-II basis: the fasteners couple wave number k only to its aliases 2n_s ± k
+  // (what RailModalStepper relies on; with the window at the slab end instead, 0.30 m before
+  // the first seat, they couple every odd difference of wave numbers).
+  double railWindowStart() const { return start + slab.fastenerOffset() - 0.5 * slab.fasteners.spacing; }
   RailConfig railConfig() const {
     RailConfig r;
     r.window_length = windowLength();
-    r.start = start;
+    r.start = railWindowStart();
     r.support_spacing = slab.fasteners.spacing;
-    r.support_offset = slab.fastenerOffset();
+    r.support_offset = 0.5 * slab.fasteners.spacing;
     r.gauge = slab.fasteners.gauge;
     r.section = rail.section;
     r.fasteners = rail.fasteners;
     r.modes = rail.modes;
     r.fastener_coupling = rail.fastener_coupling;
+    r.stepping = rail.stepping;
     r.output_points = rail.output_points;
     r.integrator = rail.integrator;
     return r;
@@ -179,8 +197,9 @@ struct TrackConfig {
                 " m (the rail supports must stay evenly spaced across the joints)");
     v.check(slab.start == 0.0, "slab.start", "the slabs are placed by track.start and track.slab_gap; leave slab.start out");
     for (double x : rail.output_points)
-      v.check(x > start && x < start + windowLength(), "rail.output_points",
-              "chainage " + slab::detail::num(x) + " m is outside the track window");
+      v.check(x > railWindowStart() && x < railWindowStart() + windowLength(), "rail.output_points",
+              "chainage " + slab::detail::num(x) + " m is outside the rail window [" + slab::detail::num(railWindowStart()) + ", " +
+                  slab::detail::num(railWindowStart() + windowLength()) + "] m");
   }
 };
 

@@ -367,6 +367,7 @@ TEST(Cli, SlidingTrackWindowRestartsBitwise) {
   // once more at the boundary at 0.0475 s, before the checkpoint at step 500 — so the restart
   // rebuilds both rails and slabs at the checkpoint's window position.
   const Eigen::MatrixXd x0 = hstsim::io::ResultsReader(ref / "results.h5").read("rail/window_start");
-  EXPECT_DOUBLE_EQ(x0(0, 0), 6.5);
-  EXPECT_DOUBLE_EQ(x0(x0.rows() - 1, 0), 13.0);
+  // (The rail window starts half a spacing before the first seat: 0.30 − 0.325 m from the slab.)
+  EXPECT_NEAR(x0(0, 0), 6.5 - 0.025, 1e-12);
+  EXPECT_NEAR(x0(x0.rows() - 1, 0), 13.0 - 0.025, 1e-12);
 }

@@ -216,6 +216,63 @@ TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
   EXPECT_NEAR(fa, fb, 0.10 * fb);
 }
 
+// The rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each group, SDIRK2
+// as a fixed linear map at the macro step 0.1 ms) in the same staggered scheme as above
+// (slabs + foundation ESDIRK3 every 0.5 ms), against the same 25 µs implicit reference.
+TEST(TrackCoupled, ModeGroupRailsConvergeToFineStepReference) {
+  track::TrackConfig coarse = embankmentTrack();
+  coarse.rail.stepping = track::RailStepping::kModeGroups;
+  coarse.substructure_interval = 5;
+  coarse.integrator.max_step = 5e-4;
+  track::TrackConfig fine = embankmentTrack();
+  fine.rail.integrator.max_step = 2.5e-5;
+  fine.integrator.max_step = 2.5e-5;
+  moving_loads::SprungMassConfig m;
+  m.speed = 350.0 / 3.6;
+  m.start = coarse.start - 1.0;  // enters from the rigid approach
+  m.axle_offsets = {0.0, 2.5};
+  moving_loads::SprungMassConfig mf = m;
+  mf.integrator.max_step = 2.5e-5;
+  TrackRun a(coarse, nullptr, 1e-4, nullptr, &m);
+  TrackRun b(fine, nullptr, 2.5e-5, nullptr, &mf);
+  ASSERT_NE(a.rails->stepper(), nullptr);
+  EXPECT_FALSE(a.rails->stepper()->hasRemainder());  // the rail window is whole support cells
+  double fa = 0, fb = 0, wa = 0, wb = 0, dw = 0, df = 0, sa = 0, sb = 0, ds = 0;
+  const double x_probe = coarse.start + 1.5 * coarse.slabPitch();
+  const Vector z = Vector::Zero(a.rails->model().dofCount());
+  for (int k = 0; k < 1500; ++k) {  // 0.15 s: 14.6 m
+    a.scheduler->step();
+    for (int i = 0; i < 4; ++i) b.scheduler->step();
+    const double ca = a.masses->contactForce(0, 0) - 0.5 * a.masses->model().staticAxleLoad();
+    const double cb = b.masses->contactForce(0, 0) - 0.5 * b.masses->model().staticAxleLoad();
+    fa = std::max(fa, std::abs(ca));
+    fb = std::max(fb, std::abs(cb));
+    df = std::max(df, std::abs(ca - cb));
+    const double xa = a.rails->model().railMotion(0, x_probe, a.rails->displacement(), z).vertical;
+    const double xb = b.rails->model().railMotion(0, x_probe, b.rails->displacement(), z).vertical;
+    wa = std::max(wa, std::abs(xa));
+    wb = std::max(wb, std::abs(xb));
+    dw = std::max(dw, std::abs(xa - xb));
+    if (k % 5 == 4) {  // a seat of the middle slab, at the substructure's step ends
+      const double ya = a.structure->model().seatMotion(0, 12, a.structure->displacement(), a.structure->velocity()).vertical;
+      const double yb = b.structure->model().seatMotion(0, 12, b.structure->displacement(), b.structure->velocity()).vertical;
+      sa = std::max(sa, std::abs(ya));
+      sb = std::max(sb, std::abs(yb));
+      ds = std::max(ds, std::abs(ya - yb));
+    }
+  }
+  std::printf("mode-group rails 1e-4 s, substructure 5e-4 s vs 2.5e-5 s implicit: dynamic contact force amplitude %.1f vs %.1f N, "
+              "largest difference %.1f N; rail peak %.4e vs %.4e m, largest difference %.2e m (%.2f %%); seat peak %.4e vs %.4e m, difference %.2e m (%.2f %%)\n",
+              fa, fb, df, wa, wb, dw, 100 * dw / wb, sa, sb, ds, 100 * ds / sb);
+  // The bounds of the implicit staggered run above (the same exchange scheme): rail history
+  // within 2 % of its peak, dynamic contact force amplitude within 10 %. The seat follows the
+  // slabs' 0.5 ms steps and the held fastener forces, not the rails' scheme: within 5 % of its
+  // peak (a bound for the exchange, not a physical tolerance; measured 2.6 %).
+  EXPECT_LT(dw, 0.02 * wb);
+  EXPECT_NEAR(fa, fb, 0.10 * fb);
+  EXPECT_LT(ds, 0.05 * sb);
+}
+
 TEST(TrackCoupled, BadInputNamesTheKey) {
   track::TrackConfig c = embankmentTrack();
   c.slab_gap = 0.10;

@@ -47,7 +47,9 @@ TEST(TrackWindow, SlidingWindowMatchesAFixedWindowSpanningTheRun) {
   std::printf("%d shifts (window now at %.2f m); rail under the leading axle: peak %.4e m, largest difference %.3e m (%.3f %%); 4 m ahead %.3e m\n",
               sliding.window->shifts(), sliding.structure->windowStart(), peak, diff, 100 * diff / peak, diff_ahead);
   EXPECT_GE(sliding.window->shifts(), 4);
-  EXPECT_DOUBLE_EQ(sliding.structure->windowStart(), sliding.rails->model().windowStart());
+  // The rails' window is the slabs' in whole support cells: half a spacing before the first seat.
+  EXPECT_NEAR(sliding.rails->model().windowStart(),
+              sliding.structure->windowStart() + sliding.structure->model().config().railWindowStart() - sliding.structure->model().config().start, 1e-12);
   // The criterion for the sliding window: the same deflection history within 1 % of the peak.
   EXPECT_LT(diff, 0.01 * peak);
   EXPECT_LT(diff_ahead, 0.01 * peak);
