@@ -17,6 +17,9 @@ SprungMassModel::SprungMassModel(const SprungMassConfig& config) : config_(confi
     if (!(offsets_[i] >= offsets_[i - 1])) throw InputError("sprung_masses.axle_offsets: must be ascending (behind the leading axle)");
   const SprungMassAxle& a = config_.axle;
   const double wheel_load = 0.5 * staticAxleLoad();
+  hertz_ = a.contact == SprungMassAxle::Contact::kHertz;
+  if (hertz_ && a.contact_stiffness > 0)
+    throw InputError("sprung_masses.axle.contact_stiffness: applies to contact: linearised only (hertz takes hertz_coefficient)");
   k_h_ = a.contact_stiffness > 0 ? a.contact_stiffness : 1.5 * std::cbrt(wheel_load) / a.hertz_coefficient;
   const Index n = static_cast<Index>(2 * offsets_.size());
   TripletAssembler M(n), C(n), K(n);
@@ -28,7 +31,7 @@ SprungMassModel::SprungMassModel(const SprungMassConfig& config) : config_(confi
       K.add(r, c, sign * a.suspension_stiffness);
       C.add(r, c, sign * a.suspension_damping);
     }
-    K.add(w, w, 2.0 * k_h_);  // both wheels' contact springs
+    if (!hertz_) K.add(w, w, 2.0 * k_h_);  // both wheels' contact springs (hertz: internal force)
   }
   M_ = M.build();
   C_ = C.build();
@@ -40,11 +43,16 @@ double SprungMassModel::staticAxleLoad() const {
   return (config_.axle.wheel_mass + config_.axle.sprung_mass) * config_.gravity;
 }
 
+double SprungMassModel::staticCompression() const {
+  const double p0 = 0.5 * staticAxleLoad();
+  return hertz_ ? config_.axle.hertz_coefficient * std::cbrt(p0 * p0) : p0 / k_h_;
+}
+
 void SprungMassModel::staticState(Vector& q) const {
   q = Vector::Zero(static_cast<Index>(2 * offsets_.size()));
   const SprungMassAxle& a = config_.axle;
   for (std::size_t i = 0; i < offsets_.size(); ++i) {
-    q(wheelDof(i)) = -staticAxleLoad() / (2.0 * k_h_);
+    q(wheelDof(i)) = -staticCompression();
     q(sprungDof(i)) = q(wheelDof(i)) - a.sprung_mass * config_.gravity / a.suspension_stiffness;
   }
 }
@@ -65,9 +73,62 @@ double SprungMassModel::railAt(std::size_t axle, int rail, double t) const {
 void SprungMassModel::appliedLoad(double t, VectorCRef, VectorCRef, Vector& f) const {
   const double g = config_.gravity;
   for (std::size_t i = 0; i < offsets_.size(); ++i) {
-    f(wheelDof(i)) += -config_.axle.wheel_mass * g + k_h_ * (railAt(i, 0, t) + railAt(i, 1, t));
+    f(wheelDof(i)) += -config_.axle.wheel_mass * g;
+    if (!hertz_) f(wheelDof(i)) += k_h_ * (railAt(i, 0, t) + railAt(i, 1, t));
     f(sprungDof(i)) += -config_.axle.sprung_mass * g;
   }
+}
+
+double SprungMassModel::contactForce(std::size_t axle, int rail, double t, double z_w) const {
+  const double delta = railAt(axle, rail, t) - z_w;
+  if (!hertz_) return k_h_ * delta;
+  if (!(delta > 0)) return 0.0;  // the wheel has left the rail: no tension
+  const double x = delta / config_.axle.hertz_coefficient;
+  return x * std::sqrt(x);
+}
+
+SparseMatrix SprungMassModel::tangentPattern() const {
+  const Index n = static_cast<Index>(2 * offsets_.size());
+  std::vector<Triplet> t;
+  for (std::size_t i = 0; i < offsets_.size(); ++i) t.emplace_back(wheelDof(i), wheelDof(i), 0.0);
+  SparseMatrix p(n, n);
+  p.setFromTriplets(t.begin(), t.end());
+  p.makeCompressed();
+  return p;
+}
+
+void SprungMassModel::internalForce(double t, VectorCRef q, VectorCRef, Vector& g) const {
+  for (std::size_t i = 0; i < offsets_.size(); ++i)
+    g(wheelDof(i)) -= contactForce(i, 0, t, q(wheelDof(i))) + contactForce(i, 1, t, q(wheelDof(i)));
+}
+
+void SprungMassModel::internalTangent(double t, VectorCRef q, VectorCRef, SparseMatrix& kt, SparseMatrix&) const {
+  // dF/dz_w = −(3/2)·F/δ = −(3/2)·√δ / G^{3/2}; g = −F, so dg/dz_w = (3/2)·√δ / G^{3/2}. The
+  // pattern holds the wheel diagonals in DOF order (column i of the compressed matrix).
+  const double G = config_.axle.hertz_coefficient;
+  const double c = 1.5 / (G * std::sqrt(G));
+  for (std::size_t i = 0; i < offsets_.size(); ++i) {
+    double k = 0;
+    for (int r = 0; r < 2; ++r) {
+      const double delta = railAt(i, r, t) - q(wheelDof(i));
+      if (delta > 0) k += c * std::sqrt(delta);
+    }
+    kt.coeffRef(wheelDof(i), wheelDof(i)) = k;
+  }
+}
+
+std::uint64_t SprungMassModel::tangentSignature(double t, VectorCRef q, VectorCRef) const {
+  // FNV-1a over one bucket per wheel: −1 out of contact, else ⌊ln δ / ln 1.25²⌋ (the tangent
+  // goes as √δ, so a factor 1.25 in the tangent is 1.5625 in δ).
+  std::uint64_t h = 1469598103934665603ull;
+  const double step = 2.0 * std::log(1.25);
+  for (std::size_t i = 0; i < offsets_.size(); ++i)
+    for (int r = 0; r < 2; ++r) {
+      const double delta = railAt(i, r, t) - q(wheelDof(i));
+      const std::int64_t bucket = delta > 0 ? static_cast<std::int64_t>(std::floor(std::log(delta) / step)) : -1000;
+      h = (h ^ static_cast<std::uint64_t>(bucket)) * 1099511628211ull;
+    }
+  return h;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -77,7 +138,7 @@ MovingSprungMasses::MovingSprungMasses(std::string name, const SprungMassConfig&
       integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)) {}
 
 double MovingSprungMasses::contactForce(std::size_t axle, int rail) const {
-  return model_.contactStiffness() * (model_.railAt(axle, rail, time()) - displacement()(model_.wheelDof(axle)));
+  return model_.contactForce(axle, rail, time(), displacement()(model_.wheelDof(axle)));
 }
 
 void MovingSprungMasses::initialize(double t0) {

@@ -5,12 +5,19 @@
 // full vehicles will use (rail motion at the wheels in, wheel forces out; coupling/track).
 //
 // Per axle i the DOFs are z_w (wheelset) and z_s (sprung mass), up positive, absolute. The
-// contact force on wheel r (0 left, 1 right), up positive, is F = k_H·(w_r − z_w) with w_r the
-// rail's vertical displacement under the wheel. Inside a macro step the rail motion is the
-// value of the last exchange extrapolated linearly with its total rate dw/dt = ∂w/∂t + V·∂w/∂x
-// (a predictor; the rail gets the force of the exchange instant, coupling/track README).
-// The linear spring also pulls: contact loss is not modelled (reported by the contact-force
-// minimum).
+// contact force on wheel r (0 left, 1 right), up positive, from the compression δ = w_r − z_w
+// (w_r the rail's vertical displacement under the wheel; δ = 0 where wheel and undeflected rail
+// just touch):
+//   contact: hertz (default)   F = (max(δ, 0)/G)^{3/2} — Zhai's nonlinear Hertz law with loss of
+//                              contact (F = 0, never tension, when the wheel leaves the rail);
+//                              an internal force with its tangent (3/2)·F/δ for the integrator;
+//   contact: linearised        F = k_H·(δ − δ_0) + P_0 = k_H·(w_r − z_w) about the static state,
+//                              which also pulls (the minimum contact force shows where contact
+//                              would be lost). Linear system: one Newton iteration per stage.
+// Inside a macro step the rail motion is the value of the last exchange extrapolated linearly
+// with its total rate dw/dt = ∂w/∂t + V·∂w/∂x (a predictor; the rail gets the force of the
+// exchange instant, coupling/track README).
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,7 +44,9 @@ struct SprungMassAxle {
   // m/N^(2/3) [computed from vehicle_wheel_rail.md §4]; linearised at the static wheel load P0:
   // k_H = 1.5·P0^(1/3)/G (≈ 1.45e9 N/m at 65 kN). 0 = take the linearisation; > 0 = this value.
   double hertz_coefficient = 4.253e-8;  // m/N^(2/3)
-  double contact_stiffness = 0.0;       // N/m per wheel
+  double contact_stiffness = 0.0;       // N/m per wheel (contact: linearised only)
+  enum class Contact { kHertz, kLinearised };
+  Contact contact = Contact::kHertz;
 
   template <class V>
   void visit(V& v) {
@@ -47,7 +56,10 @@ struct SprungMassAxle {
     v.optional("suspension_stiffness", suspension_stiffness, {"N/m", "Primary suspension stiffness per axle"}, s::positive());
     v.optional("suspension_damping", suspension_damping, {"N*s/m", "Primary suspension damping per axle"}, s::nonNegative());
     v.optional("hertz_coefficient", hertz_coefficient, {"m/N^(2/3)", "Hertz constant G of P = (delta/G)^1.5"}, s::positive());
-    v.optional("contact_stiffness", contact_stiffness, {"N/m", "Linear contact stiffness per wheel; 0 = Hertz linearised at the static wheel load"}, s::nonNegative());
+    v.choice("contact", contact, {{"hertz", Contact::kHertz}, {"linearised", Contact::kLinearised}},
+             {"-", "hertz: F = (delta/G)^1.5 with loss of contact (F = 0 when the wheel lifts); linearised: linear spring about the static load (also pulls)"});
+    v.optional("contact_stiffness", contact_stiffness, {"N/m", "contact linearised: stiffness per wheel; 0 = Hertz linearised at the static wheel load"}, s::nonNegative());
+    v.check(contact_stiffness == 0.0 || contact == Contact::kLinearised, "contact_stiffness", "applies to contact: linearised only (hertz takes hertz_coefficient)");
   }
 };
 
@@ -94,6 +106,24 @@ class SprungMassModel final : public SecondOrderSystem {
   const SparseMatrix& damping() const override { return C_; }
   const SparseMatrix& stiffness() const override { return K_; }
   void appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const override;
+  // contact: hertz — the contact forces as internal force g = −ΣF on the wheel DOFs, tangent
+  // dg/dz_w = Σ (3/2)·F/δ (zero without contact). No allocation.
+  bool hasInternalForce() const override { return hertz_; }
+  SparseMatrix tangentPattern() const override;
+  void internalForce(double t, VectorCRef q, VectorCRef v, Vector& g) const override;
+  void internalTangent(double t, VectorCRef q, VectorCRef v, SparseMatrix& kt, SparseMatrix& ct) const override;
+  // Changes when a wheel enters or leaves contact or its tangent (3/2)·F/δ has moved by more
+  // than a factor 1.25 (log buckets): the fixed-step solver then refreshes the tangent, so its
+  // modified Newton iteration never runs on a tangent that is far off — at a landing after a
+  // loss of contact the stiffness jumps from 0 to ≈ 1e9 N/m within a step.
+  bool hasTangentSignature() const override { return hertz_; }
+  std::uint64_t tangentSignature(double t, VectorCRef q, VectorCRef v) const override;
+  // Contact force on wheel (axle, rail), up positive, for wheel displacement z_w at time t.
+  double contactForce(std::size_t axle, int rail, double t, double z_w) const;
+  bool nonlinearContact() const { return hertz_; }
+  // Static compression of a wheel under the static wheel load P0 (rigid rail): (G·P0^{2/3})
+  // for hertz, P0/k_H linearised.
+  double staticCompression() const;
 
   // Rail motion under wheel (axle, rail) at exchange time t_ex (held, extrapolated inside the step).
   void setRailInput(double t_ex, std::span<const WheelRailInput> per_wheel);  // 2 per axle: left, right
@@ -102,6 +132,7 @@ class SprungMassModel final : public SecondOrderSystem {
   std::size_t axleCount() const { return offsets_.size(); }
   double axleOffset(std::size_t i) const { return offsets_[i]; }
   double length() const { return offsets_.back(); }
+  // Linear contact stiffness (linearised), or the Hertz tangent at the static load (hertz).
   double contactStiffness() const { return k_h_; }
   double staticAxleLoad() const;  // N
   Index wheelDof(std::size_t i) const { return static_cast<Index>(2 * i); }
@@ -114,6 +145,7 @@ class SprungMassModel final : public SecondOrderSystem {
   SprungMassConfig config_;
   std::vector<double> offsets_;
   double k_h_ = 0;
+  bool hertz_ = true;
   SparseMatrix M_, C_, K_;
   double t_ex_ = 0;
   std::vector<WheelRailInput> rail_;

@@ -152,6 +152,7 @@ TEST(TrackCoupled, TinySprungMassesActLikeMovingConstantLoads) {
   masses.axle.wheel_mass = 1.0;
   masses.axle.sprung_mass = 1.0;
   masses.gravity = P / 2.0;
+  masses.axle.contact = moving_loads::SprungMassAxle::Contact::kLinearised;
   masses.axle.contact_stiffness = 1.45e9;
   // Start both at static equilibrium on the deflected track: let them stand first (speed 0).
   TrackRun a(cfg, nullptr, 1e-4, &loads, nullptr);
@@ -179,10 +180,15 @@ TEST(TrackCoupled, TinySprungMassesActLikeMovingConstantLoads) {
 // macro steps, contact forces / rail motion every macro step. A run at 1e-4 s (5 steps per
 // substructure exchange) against one at 2.5e-5 s exchanging every step.
 TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
+  // The SUNDIALS rails (stepping: implicit, ESDIRK3) and ESDIRK3 slabs: the scheme before the
+  // mode groups, kept as an option (the defaults are checked in the next test).
   track::TrackConfig coarse = embankmentTrack();
+  coarse.rail.stepping = track::RailStepping::kImplicit;
+  coarse.integrator.table = DirkTable::kEsdirk3;
   coarse.substructure_interval = 5;
   coarse.integrator.max_step = 5e-4;
   track::TrackConfig fine = embankmentTrack();
+  fine.rail.stepping = track::RailStepping::kImplicit;  // the reference: SUNDIALS, 25 µs everywhere
   fine.rail.integrator.max_step = 2.5e-5;
   fine.integrator.max_step = 2.5e-5;
   moving_loads::SprungMassConfig m;
@@ -216,15 +222,17 @@ TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
   EXPECT_NEAR(fa, fb, 0.10 * fb);
 }
 
-// The rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each group, SDIRK2
-// as a fixed linear map at the macro step 0.1 ms) in the same staggered scheme as above
-// (slabs + foundation ESDIRK3 every 0.5 ms), against the same 25 µs implicit reference.
+// The defaults: rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each
+// group, SDIRK2 as a fixed linear map at the macro step 0.1 ms), slabs + foundation SDIRK2
+// every 0.5 ms, against the same 25 µs SUNDIALS reference.
 TEST(TrackCoupled, ModeGroupRailsConvergeToFineStepReference) {
   track::TrackConfig coarse = embankmentTrack();
   coarse.rail.stepping = track::RailStepping::kModeGroups;
+  coarse.integrator.table = DirkTable::kSdirk2;
   coarse.substructure_interval = 5;
   coarse.integrator.max_step = 5e-4;
   track::TrackConfig fine = embankmentTrack();
+  fine.rail.stepping = track::RailStepping::kImplicit;  // the reference: SUNDIALS, 25 µs everywhere
   fine.rail.integrator.max_step = 2.5e-5;
   fine.integrator.max_step = 2.5e-5;
   moving_loads::SprungMassConfig m;
@@ -261,7 +269,7 @@ TEST(TrackCoupled, ModeGroupRailsConvergeToFineStepReference) {
       ds = std::max(ds, std::abs(ya - yb));
     }
   }
-  std::printf("mode-group rails 1e-4 s, substructure 5e-4 s vs 2.5e-5 s implicit: dynamic contact force amplitude %.1f vs %.1f N, "
+  std::printf("mode-group rails 1e-4 s, SDIRK2 substructure 5e-4 s vs 2.5e-5 s SUNDIALS: dynamic contact force amplitude %.1f vs %.1f N, "
               "largest difference %.1f N; rail peak %.4e vs %.4e m, largest difference %.2e m (%.2f %%); seat peak %.4e vs %.4e m, difference %.2e m (%.2f %%)\n",
               fa, fb, df, wa, wb, dw, 100 * dw / wb, sa, sb, ds, 100 * ds / sb);
   // The bounds of the implicit staggered run above (the same exchange scheme): rail history

@@ -39,6 +39,8 @@ TEST(TrackEarthquake, WheelsRideOnTheAbsoluteMotionOfAStiffViaduct) {
   m.speed = 0.0;  // one axle standing mid window
   m.start = 48.0;
   m.axle_offsets = {0.0};
+  // The reference below is linear (series springs): the linearised contact.
+  m.axle.contact = moving_loads::SprungMassAxle::Contact::kLinearised;
   test::TrackRun run(tc, &vc, 1e-4, nullptr, &m, e);
   const moving_loads::SprungMassModel& mm = run.masses->model();
   const moving_loads::SprungMassAxle& ax = m.axle;
