@@ -15,7 +15,9 @@
 // computed once for the run. Per step: the inputs at the step's end (one sweep of the wheel
 // loads over the modes) and a 2n × 3n product per group — no factorisation, no FFT.
 // L-stable for the same reason as the implicit default: the shear branch (≥ 5 kHz, ωh ≈ 3–5 at
-// 0.1 ms) is damped rather than resolved, and so is the staggered wheel–rail exchange's lag.
+// 0.1 ms) is damped rather than resolved. EXPERIMENTAL: under 32 moving sprung masses the
+// coupled run still diverges after ≈ 0.1–0.2 s, where the SUNDIALS rails (ESDIRK3) stay bounded
+// (subsystems/track/README.md, "Rails by mode groups"); not the track's default.
 //
 // The fasteners' coupling outside the groups is explicit (held over the step, one evaluation
 // of the support sums per step); it is zero to round-off for the layout above (then skipped).

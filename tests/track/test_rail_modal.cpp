@@ -355,8 +355,18 @@ RailConfig smallRail() {
   return c;
 }
 
-TEST(Rail, CheckpointRoundTripIsBitwise) {
-  const RailConfig c = smallRail();
+// Both integrators of the rails: the SUNDIALS one and the mode groups (a window of whole
+// support cells, 13 m = 20 × 0.65 m, as the track lays it out).
+class RailCheckpoint : public ::testing::TestWithParam<RailStepping> {};
+INSTANTIATE_TEST_SUITE_P(BothSteppings, RailCheckpoint, ::testing::Values(RailStepping::kImplicit, RailStepping::kModeGroups));
+
+TEST_P(RailCheckpoint, RoundTripIsBitwise) {
+  RailConfig c = smallRail();
+  if (GetParam() == RailStepping::kModeGroups) {
+    c.window_length = 13.0;
+    c.fastener_coupling = FastenerCoupling::kSums;
+    c.stepping = RailStepping::kModeGroups;
+  }
   const std::vector<RailLoad> loads{{0, 2.0, 0.0, 80.0, -7e4, 5e3, 100.0}, {1, 2.0, 0.0, 80.0, -7e4, -5e3, -100.0}};
   std::vector<hstsim::track::SupportBaseMotion> base;
   auto run = [&](Rail& r, int from, int to) {

@@ -1,7 +1,7 @@
 // The rails' mode-group stepper (subsystems/track/rail_stepper.hpp): second-order convergence
 // to the closed-form modal response and L-stable damping of the shear branch, the stepper
-// against the SUNDIALS integrator at a much smaller step, the bitwise checkpoint round trip
-// and its input errors.
+// against the SUNDIALS integrator at a much smaller step, and its input errors (the bitwise
+// checkpoint round trip: test_rail_modal.cpp, RailCheckpoint).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "hstsim/core/error.hpp"
-#include "hstsim/core/state_archive.hpp"
 #include "subsystems/track/rail.hpp"
 #include "subsystems/track/rail_stepper.hpp"
 
@@ -130,39 +129,6 @@ TEST(RailStepper, MovingLoadMatchesImplicitIntegratorAtSmallSteps) {
   // The reference has its own error (SDIRK at 10 µs damps the kHz content slightly); 1 % of the
   // peak is the sliding-window and coupled tests' measure of agreement.
   for (int d = 0; d < 3; ++d) EXPECT_LT(diff[d], 0.01 * peak[d]) << d;
-}
-
-TEST(RailStepper, CheckpointRoundTripIsBitwise) {
-  const RailConfig c = cellRail(13.0);
-  const std::vector<RailLoad> loads{{0, 2.0, 0.0, 80.0, -7e4, 5e3, 100.0}, {1, 2.0, 0.0, 80.0, -7e4, -5e3, -100.0}};
-  std::vector<SupportBaseMotion> base;
-  auto run = [&](Rail& r, int from, int to) {
-    for (int k = from; k < to; ++k) {
-      const double t = k * 1e-3;
-      if (k % 10 == 0) r.beginSegment(t);
-      base.assign(r.model().supportCount(), {});
-      for (std::size_t j = 0; j < base.size(); ++j) base[j].vertical = 1e-5 * std::sin(60.0 * t + 0.1 * j);
-      r.setSupportBaseMotion(0, base);
-      r.advance(t, 1e-3);  // ten steps of 0.1 ms
-    }
-  };
-  Rail a("track", c);
-  a.setLoads(loads);
-  a.initialize(0.0);
-  run(a, 0, 20);
-  hstsim::StateArchive saved;
-  a.saveState(saved);
-  run(a, 20, 40);
-  Rail b("track", c);
-  b.setLoads(loads);
-  b.loadState(saved);
-  run(b, 20, 40);
-  hstsim::StateArchive sa, sb;
-  a.saveState(sa);
-  b.saveState(sb);
-  EXPECT_TRUE(sa == sb);
-  EXPECT_EQ(a.statistics().steps, 400);
-  EXPECT_LT(a.railMotion(0, 2.0 + 80.0 * 0.04).vertical, 0.0);
 }
 
 TEST(RailStepper, BadInputNamesTheKey) {

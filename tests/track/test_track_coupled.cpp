@@ -178,13 +178,12 @@ TEST(TrackCoupled, TinySprungMassesActLikeMovingConstantLoads) {
 
 // The exchanges are staggered: fastener forces / seat motion every substructure_interval
 // macro steps, contact forces / rail motion every macro step. A run at 1e-4 s (5 steps per
-// substructure exchange) against one at 2.5e-5 s exchanging every step.
-TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
-  // The SUNDIALS rails (stepping: implicit, ESDIRK3) and ESDIRK3 slabs: the scheme before the
-  // mode groups, kept as an option (the defaults are checked in the next test).
-  track::TrackConfig coarse = embankmentTrack();
-  coarse.rail.stepping = track::RailStepping::kImplicit;
-  coarse.integrator.table = DirkTable::kEsdirk3;
+// substructure exchange) against one at 2.5e-5 s exchanging every step, with the SUNDIALS
+// rails: two CRH380A axles entering from the rigid approach at 350 km/h over 0.15 s.
+struct StaggeredComparison {
+  double fa = 0, fb = 0, wa = 0, wb = 0, dw = 0, sa = 0, sb = 0, ds = 0;  // contact, rail, seat
+};
+StaggeredComparison againstFineStepReference(track::TrackConfig coarse) {
   coarse.substructure_interval = 5;
   coarse.integrator.max_step = 5e-4;
   track::TrackConfig fine = embankmentTrack();
@@ -199,86 +198,66 @@ TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
   mf.integrator.max_step = 2.5e-5;
   TrackRun a(coarse, nullptr, 1e-4, nullptr, &m);
   TrackRun b(fine, nullptr, 2.5e-5, nullptr, &mf);
-  double fa = 0, fb = 0, wa = 0, wb = 0, dw = 0;
+  StaggeredComparison r;
   const double x_probe = coarse.start + 1.5 * coarse.slabPitch();
   const Vector z = Vector::Zero(a.rails->model().dofCount());
   for (int k = 0; k < 1500; ++k) {  // 0.15 s: 14.6 m
     a.scheduler->step();
     for (int i = 0; i < 4; ++i) b.scheduler->step();
-    fa = std::max(fa, std::abs(a.masses->contactForce(0, 0) - 0.5 * a.masses->model().staticAxleLoad()));
-    fb = std::max(fb, std::abs(b.masses->contactForce(0, 0) - 0.5 * b.masses->model().staticAxleLoad()));
+    r.fa = std::max(r.fa, std::abs(a.masses->contactForce(0, 0) - 0.5 * a.masses->model().staticAxleLoad()));
+    r.fb = std::max(r.fb, std::abs(b.masses->contactForce(0, 0) - 0.5 * b.masses->model().staticAxleLoad()));
     const double xa = a.rails->model().railMotion(0, x_probe, a.rails->displacement(), z).vertical;
     const double xb = b.rails->model().railMotion(0, x_probe, b.rails->displacement(), z).vertical;
-    wa = std::max(wa, std::abs(xa));
-    wb = std::max(wb, std::abs(xb));
-    dw = std::max(dw, std::abs(xa - xb));
+    r.wa = std::max(r.wa, std::abs(xa));
+    r.wb = std::max(r.wb, std::abs(xb));
+    r.dw = std::max(r.dw, std::abs(xa - xb));
+    if (k % 5 == 4) {  // a seat of the middle slab, at the substructure's step ends
+      const double ya = a.structure->model().seatMotion(0, 12, a.structure->displacement(), a.structure->velocity()).vertical;
+      const double yb = b.structure->model().seatMotion(0, 12, b.structure->displacement(), b.structure->velocity()).vertical;
+      r.sa = std::max(r.sa, std::abs(ya));
+      r.sb = std::max(r.sb, std::abs(yb));
+      r.ds = std::max(r.ds, std::abs(ya - yb));
+    }
   }
-  std::printf("dynamic contact force amplitude: %.1f N (1e-4 s, substructure 5e-4 s) vs %.1f N (2.5e-5 s); rail peak %.4e vs %.4e m, largest difference %.2e m\n",
-              fa, fb, wa, wb, dw);
+  std::printf("dynamic contact force amplitude %.1f N (1e-4 s, substructure 5e-4 s) vs %.1f N (2.5e-5 s); rail peak %.4e vs %.4e m, "
+              "largest difference %.2e m (%.2f %%); seat peak %.4e vs %.4e m, difference %.2e m (%.2f %%)\n",
+              r.fa, r.fb, r.wa, r.wb, r.dw, 100 * r.dw / r.wb, r.sa, r.sb, r.ds, 100 * r.ds / r.sb);
+  return r;
+}
+
+// The SUNDIALS rails (stepping: implicit, ESDIRK3) and ESDIRK3 slabs: the scheme before the
+// mode groups, kept as an option.
+TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
+  track::TrackConfig coarse = embankmentTrack();
+  coarse.rail.stepping = track::RailStepping::kImplicit;
+  coarse.integrator.table = DirkTable::kEsdirk3;
+  const StaggeredComparison r = againstFineStepReference(coarse);
   // Bounded (a growing staggered instability would blow up within the 1500 exchanges) and
   // converged: the rail deflection history within 2 % of its peak; the dynamic part of the
   // contact force (entry onto the window, support passing) within 10 % of the fine run's.
-  EXPECT_LT(dw, 0.02 * wb);
-  EXPECT_NEAR(fa, fb, 0.10 * fb);
+  EXPECT_LT(r.dw, 0.02 * r.wb);
+  EXPECT_NEAR(r.fa, r.fb, 0.10 * r.fb);
 }
 
 // The defaults: rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each
 // group, SDIRK2 as a fixed linear map at the macro step 0.1 ms), slabs + foundation SDIRK2
-// every 0.5 ms, against the same 25 µs SUNDIALS reference.
+// every 0.5 ms, against the same reference.
 TEST(TrackCoupled, ModeGroupRailsConvergeToFineStepReference) {
   track::TrackConfig coarse = embankmentTrack();
   coarse.rail.stepping = track::RailStepping::kModeGroups;
   coarse.integrator.table = DirkTable::kSdirk2;
-  coarse.substructure_interval = 5;
-  coarse.integrator.max_step = 5e-4;
-  track::TrackConfig fine = embankmentTrack();
-  fine.rail.stepping = track::RailStepping::kImplicit;  // the reference: SUNDIALS, 25 µs everywhere
-  fine.rail.integrator.max_step = 2.5e-5;
-  fine.integrator.max_step = 2.5e-5;
-  moving_loads::SprungMassConfig m;
-  m.speed = 350.0 / 3.6;
-  m.start = coarse.start - 1.0;  // enters from the rigid approach
-  m.axle_offsets = {0.0, 2.5};
-  moving_loads::SprungMassConfig mf = m;
-  mf.integrator.max_step = 2.5e-5;
-  TrackRun a(coarse, nullptr, 1e-4, nullptr, &m);
-  TrackRun b(fine, nullptr, 2.5e-5, nullptr, &mf);
-  ASSERT_NE(a.rails->stepper(), nullptr);
-  EXPECT_FALSE(a.rails->stepper()->hasRemainder());  // the rail window is whole support cells
-  double fa = 0, fb = 0, wa = 0, wb = 0, dw = 0, df = 0, sa = 0, sb = 0, ds = 0;
-  const double x_probe = coarse.start + 1.5 * coarse.slabPitch();
-  const Vector z = Vector::Zero(a.rails->model().dofCount());
-  for (int k = 0; k < 1500; ++k) {  // 0.15 s: 14.6 m
-    a.scheduler->step();
-    for (int i = 0; i < 4; ++i) b.scheduler->step();
-    const double ca = a.masses->contactForce(0, 0) - 0.5 * a.masses->model().staticAxleLoad();
-    const double cb = b.masses->contactForce(0, 0) - 0.5 * b.masses->model().staticAxleLoad();
-    fa = std::max(fa, std::abs(ca));
-    fb = std::max(fb, std::abs(cb));
-    df = std::max(df, std::abs(ca - cb));
-    const double xa = a.rails->model().railMotion(0, x_probe, a.rails->displacement(), z).vertical;
-    const double xb = b.rails->model().railMotion(0, x_probe, b.rails->displacement(), z).vertical;
-    wa = std::max(wa, std::abs(xa));
-    wb = std::max(wb, std::abs(xb));
-    dw = std::max(dw, std::abs(xa - xb));
-    if (k % 5 == 4) {  // a seat of the middle slab, at the substructure's step ends
-      const double ya = a.structure->model().seatMotion(0, 12, a.structure->displacement(), a.structure->velocity()).vertical;
-      const double yb = b.structure->model().seatMotion(0, 12, b.structure->displacement(), b.structure->velocity()).vertical;
-      sa = std::max(sa, std::abs(ya));
-      sb = std::max(sb, std::abs(yb));
-      ds = std::max(ds, std::abs(ya - yb));
-    }
+  {
+    const track::Rail probe("rail", coarse.railConfig());
+    ASSERT_NE(probe.stepper(), nullptr);
+    EXPECT_FALSE(probe.stepper()->hasRemainder());  // the rail window is whole support cells
   }
-  std::printf("mode-group rails 1e-4 s, SDIRK2 substructure 5e-4 s vs 2.5e-5 s SUNDIALS: dynamic contact force amplitude %.1f vs %.1f N, "
-              "largest difference %.1f N; rail peak %.4e vs %.4e m, largest difference %.2e m (%.2f %%); seat peak %.4e vs %.4e m, difference %.2e m (%.2f %%)\n",
-              fa, fb, df, wa, wb, dw, 100 * dw / wb, sa, sb, ds, 100 * ds / sb);
-  // The bounds of the implicit staggered run above (the same exchange scheme): rail history
-  // within 2 % of its peak, dynamic contact force amplitude within 10 %. The seat follows the
-  // slabs' 0.5 ms steps and the held fastener forces, not the rails' scheme: within 5 % of its
-  // peak (a bound for the exchange, not a physical tolerance; measured 2.6 %).
-  EXPECT_LT(dw, 0.02 * wb);
-  EXPECT_NEAR(fa, fb, 0.10 * fb);
-  EXPECT_LT(ds, 0.05 * sb);
+  const StaggeredComparison r = againstFineStepReference(coarse);
+  // The bounds of the run above (the same exchange scheme). The seat follows the slabs' 0.5 ms
+  // steps and the held fastener forces, not the rails' scheme: within 5 % of its peak (a bound
+  // for the exchange, not a physical tolerance; measured 2.65 %).
+  EXPECT_LT(r.dw, 0.02 * r.wb);
+  EXPECT_NEAR(r.fa, r.fb, 0.10 * r.fb);
+  EXPECT_LT(r.ds, 0.05 * r.sb);
 }
 
 TEST(TrackCoupled, BadInputNamesTheKey) {
