@@ -32,11 +32,15 @@ struct TrackRailSettings {
   IntegratorSettings integrator = defaultIntegrator();
   std::vector<double> output_points;
 
-  // sdirk at 0.1 ms: the wheel–rail exchange rate (numerics.md); L-stable, so the rails'
-  // shear branch (≥ 5 kHz) is damped rather than resolved [chosen].
+  // sdirk at 0.1 ms: the wheel–rail exchange rate (numerics.md); the rails' shear branch
+  // (≥ 5 kHz) is damped rather than resolved [chosen]. Table sdirk2 [chosen]: 2 stages instead
+  // of 3, rails 2.40 instead of 3.69 ms per step at 312 m, bounded over 0.2 s with 32 sprung
+  // masses (docs/performance.md); against the 25 µs reference the rail history within 1.56 %
+  // of its peak (ESDIRK3: 1.41 %; bound 2 %).
   static IntegratorSettings defaultIntegrator() {
     IntegratorSettings s = RailConfig::defaultIntegrator();
     s.method = IntegrationMethod::kSdirk;
+    s.table = DirkTable::kSdirk2;
     s.max_step = 1e-4;
     return s;
   }

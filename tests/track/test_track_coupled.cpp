@@ -187,7 +187,9 @@ StaggeredComparison againstFineStepReference(track::TrackConfig coarse) {
   coarse.substructure_interval = 5;
   coarse.integrator.max_step = 5e-4;
   track::TrackConfig fine = embankmentTrack();
-  fine.rail.stepping = track::RailStepping::kImplicit;  // the reference: SUNDIALS, 25 µs everywhere
+  fine.rail.stepping = track::RailStepping::kImplicit;  // the reference: SUNDIALS ESDIRK3, 25 µs everywhere
+  fine.rail.integrator.table = DirkTable::kEsdirk3;
+  fine.integrator.table = DirkTable::kEsdirk3;
   fine.rail.integrator.max_step = 2.5e-5;
   fine.integrator.max_step = 2.5e-5;
   moving_loads::SprungMassConfig m;
@@ -225,12 +227,12 @@ StaggeredComparison againstFineStepReference(track::TrackConfig coarse) {
   return r;
 }
 
-// The SUNDIALS rails (stepping: implicit, ESDIRK3) and ESDIRK3 slabs: the scheme before the
-// mode groups, kept as an option.
+// The defaults: SUNDIALS rails (stepping: implicit) and slabs, both SDIRK2.
 TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
-  track::TrackConfig coarse = embankmentTrack();
-  coarse.rail.stepping = track::RailStepping::kImplicit;
-  coarse.integrator.table = DirkTable::kEsdirk3;
+  const track::TrackConfig coarse = embankmentTrack();
+  ASSERT_EQ(coarse.rail.stepping, track::RailStepping::kImplicit);
+  ASSERT_EQ(coarse.rail.integrator.table, DirkTable::kSdirk2);
+  ASSERT_EQ(coarse.integrator.table, DirkTable::kSdirk2);
   const StaggeredComparison r = againstFineStepReference(coarse);
   // Bounded (a growing staggered instability would blow up within the 1500 exchanges) and
   // converged: the rail deflection history within 2 % of its peak; the dynamic part of the
@@ -239,9 +241,10 @@ TEST(TrackCoupled, StaggeredExchangeConvergesToFineStepReference) {
   EXPECT_NEAR(r.fa, r.fb, 0.10 * r.fb);
 }
 
-// The defaults: rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each
+// The experimental rails by mode groups (rail_stepper.hpp: the fasteners exactly inside each
 // group, SDIRK2 as a fixed linear map at the macro step 0.1 ms), slabs + foundation SDIRK2
-// every 0.5 ms, against the same reference.
+// every 0.5 ms, against the same reference. (Passes here, diverges over 0.2 s with 32 masses:
+// subsystems/track/README.md.)
 TEST(TrackCoupled, ModeGroupRailsConvergeToFineStepReference) {
   track::TrackConfig coarse = embankmentTrack();
   coarse.rail.stepping = track::RailStepping::kModeGroups;
