@@ -36,6 +36,12 @@ ContactGeometry::ContactGeometry(Profile wheel, Profile rail, TrackWheelsetGeome
   wheelOffset_ = 0.5 * geometry_.flangeBack + geometry_.rollingCircleFromFlangeBack;
 }
 
+ContactGeometry ContactGeometry::withOptions(const ContactOptions& options) const {
+  ContactGeometry g(*this);
+  g.options_ = options;
+  return g;
+}
+
 ContactGeometry::Frame ContactGeometry::frame(int side, const WheelsetPose& p, const RailDisplacement& rail) const {
   const double cf = std::cos(p.roll), sf = std::sin(p.roll), cy = std::cos(p.yaw), sy = std::sin(p.yaw);
   Frame f{};
@@ -198,8 +204,11 @@ ContactState ContactGeometry::solve(double y, double yaw, const RailDisplacement
 
 // ---------------------------------------------------------------------------------------------
 
-ContactTable::ContactTable(const ContactGeometry& g, double yMax, double step) : halfSpan_(g.wheelOffset()) {
+ContactTable::ContactTable(const ContactGeometry& geometry, double yMax, double step) : halfSpan_(geometry.wheelOffset()) {
   if (!(yMax > 0.0) || !(step > 0.0) || step > yMax) throw InputError("contact table: need 0 < step <= yMax");
+  ContactOptions window = geometry.options();
+  window.twoPointTolerance = std::max(window.twoPointTolerance, kSecondPointWindow);
+  const ContactGeometry g = geometry.withOptions(window);
   auto solveAt = [&](double y) {
     ContactState s = g.solve(y);
     if (!s.valid) throw InputError("contact table: no two-sided rigid contact at y = " + std::to_string(y) + " m");
@@ -213,13 +222,21 @@ ContactTable::ContactTable(const ContactGeometry& g, double yMax, double step) :
   // Adaptive refinement: an interval is halved (down to 10 nm) while linear interpolation misses
   // the online solution at its midpoint by more than 0.5 µm in rolling radius, 10 µm in rail
   // position or 5e-4 rad in contact angle (the Hermite interpolant then does better still).
+  // The second point likewise, with its gap to 1 µm (1 % of the static approach); where it is
+  // present at one end of the interval only, the interval is halved until its birth or end is
+  // located (lookup() uses it only between nodes that both have it).
   auto coarse = [](const ContactState& p, const ContactState& q, const ContactState& m) {
+    auto missed = [](const ContactPoint& a, const ContactPoint& b, const ContactPoint& c, bool gap) {
+      return std::abs(0.5 * (a.radius + b.radius) - c.radius) > 5e-7 || std::abs(0.5 * (a.yRail + b.yRail) - c.yRail) > 1e-5 ||
+             std::abs(0.5 * (a.angle + b.angle) - c.angle) > 5e-4 ||
+             (gap && std::abs(0.5 * (a.penetration + b.penetration) - c.penetration) > 1e-6);
+    };
     for (int s = 0; s < 2; ++s) {
-      const ContactPoint &a = p.wheel[s].points[0], &b = q.wheel[s].points[0], &c = m.wheel[s].points[0];
-      if (std::abs(0.5 * (a.radius + b.radius) - c.radius) > 5e-7 ||
-          std::abs(0.5 * (a.yRail + b.yRail) - c.yRail) > 1e-5 ||
-          std::abs(0.5 * (a.angle + b.angle) - c.angle) > 5e-4)
-        return true;
+      const WheelContact &a = p.wheel[s], &b = q.wheel[s], &c = m.wheel[s];
+      if (missed(a.points[0], b.points[0], c.points[0], false)) return true;
+      const bool second = a.count > 1;
+      if (second != (b.count > 1) || second != (c.count > 1)) return true;
+      if (second && missed(a.points[1], b.points[1], c.points[1], true)) return true;
     }
     return false;
   };

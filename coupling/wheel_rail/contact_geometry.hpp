@@ -88,6 +88,8 @@ class ContactGeometry {
   double wheelOffset() const { return wheelOffset_; }  // |Y| of the wheel profile origins [m]
   const TrackWheelsetGeometry& geometry() const { return geometry_; }
   const ContactOptions& options() const { return options_; }
+  // The same profiles and track with other search options (a copy; the offsets are unchanged).
+  ContactGeometry withOptions(const ContactOptions& options) const;
 
  private:
   struct Minimum {
@@ -117,9 +119,21 @@ class ContactGeometry {
 // midpoint by > 0.5 µm in radius, 10 µm in rail position or 5e-4 rad in angle: next to a jump the
 // contact runs fast along the nearly conformal flange root. The
 // second (two-point) contact is stored as its own branch and interpolated linearly between nodes
-// that both have it. lookup() does not allocate.
+// that both have it.
+// The table keeps a second point wherever its rigid gap is within kSecondPointWindow (1 mm), not
+// only within the geometry's twoPointTolerance (0.1 mm): an elastic wheel loads every point whose
+// gap its approach closes, and under dynamic loads the approach exceeds 0.1 mm (0.1 mm at 65 kN,
+// 0.28 mm at 300 kN on the tread); 1 mm is the approach of ~2 MN, far beyond any wheel load.
+// Where a point is born or vanishes the table is refined down to 10 nm (at the window's edge
+// it carries nothing; a local minimum that is born inside the approach is a limitation of the
+// point-contact model, the same online). The second point's gap, rail position, angle and
+// radius are refined like the first point's (linear-interpolation error ≤ 1 µm in gap). Across
+// a contact-point jump the two points swap roles (tread first → flange root first), both
+// present on both sides, so an elastic evaluation is continuous there. lookup() does not
+// allocate.
 class ContactTable {
  public:
+  static constexpr double kSecondPointWindow = 1e-3;  // m, see above
   ContactTable(const ContactGeometry& geometry, double yMax, double step);
   ContactState lookup(double y) const;  // outside [−yMax, yMax]: clamped, valid = false
   const std::vector<double>& nodes() const { return y_; }

@@ -69,6 +69,14 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
     const double Yc = sigma * (geometry_.wheelOffset() + w.points[0].yWheel);  // contact point, lateral from the axle centre
     const double touching = (s.pose.z - z0_) + Yc * s.pose.roll + m.rail[side].vertical;
     approach[side] = m.static_approach[side] + touching - (m.z + Yc * m.roll);
+    // A second point has its own lever: the wheelset's roll away from the table's rigid roll
+    // closes its gap by (Y2 − Yc)(roll_table − roll) more than the first point's. Folded into its
+    // gap, so that the approach of each point does not depend on which one the table lists
+    // first (the two swap at a contact-point jump).
+    for (int i = 1; i < w.count; ++i) {
+      const double Yi = sigma * (geometry_.wheelOffset() + w.points[i].yWheel);
+      s.wheel[side].points[i].penetration += (Yi - Yc) * (s.pose.roll - m.roll);
+    }
   }
   s.pose.y = y;
   s.pose.roll = m.roll;

@@ -2,7 +2,10 @@
 // wheelset evaluation they use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "vehicle_fixtures.hpp"
 
@@ -66,4 +69,90 @@ TEST(VehicleContact, StaticReferenceAndRailMotion) {
   vh::WheelsetMotion far = m;
   far.y = 0.02;
   EXPECT_THROW(c.evaluate(far, f), std::runtime_error);
+}
+
+namespace {
+// The CRH380A-like pair (S1002 / UIC60 1:40, 1353 mm back-to-back, r0 0.43 m): tread contact
+// on the left wheel from the centre to y = 3.081 mm, two points (tread + flange root) from there
+// to 3.953 mm with the contact-point jump (tread first → root first) at 3.672 mm, root alone
+// beyond. The car on a curve with cant excess sits in that region.
+const wr::TableVehicleContact& crh380a() {
+  static const auto* c = new wr::TableVehicleContact(vehicle_test::crh380aContact());
+  return *c;
+}
+
+// Vertical force on each wheel of the wheelset at lateral position y, lowered by the static
+// approach d0 from the rigid pose of the table: through TableVehicleContact::evaluate, and
+// independently from the exact online geometry at that pose (ContactGeometry::evaluate, every
+// local minimum within the table's second-point window) with exact Hertz at each point's
+// normal penetration.
+struct PressedWheelset {
+  std::array<double, 2> table{}, online{};
+};
+PressedWheelset pressedAt(double y, double d0) {
+  const auto& c = crh380a();
+  const auto s = c.table().lookup(y);
+  vh::WheelsetMotion m;
+  m.static_approach = {d0, d0};
+  m.y = y, m.z = s.pose.z - c.table().lookup(0.0).pose.z, m.roll = s.pose.roll;
+  vh::WheelsetForces f;
+  c.evaluate(m, f);
+  PressedWheelset r;
+  for (int side = 0; side < 2; ++side) r.table[side] = f.wheel[side].force[2];
+  wr::ContactOptions window = c.geometry().options();
+  window.twoPointTolerance = wr::ContactTable::kSecondPointWindow;
+  const wr::ContactGeometry online = c.geometry().withOptions(window);
+  wr::WheelsetPose p = online.solve(y).pose;
+  p.z -= d0;
+  const wr::ContactState e = online.evaluate(p);
+  for (int side = 0; side < 2; ++side)
+    for (int i = 0; i < e.wheel[side].count; ++i) {
+      const wr::ContactPoint& q = e.wheel[side].points[i];
+      const double pen = q.penetration * std::cos(q.angle);
+      if (pen <= 0.0) continue;
+      const wr::HertzContact h({q.curvWheelRolling, q.curvWheelLateral, q.curvRailRolling, q.curvRailLateral}, wr::Material{});
+      r.online[side] += h.fromPenetration(pen).normal_force * std::cos(q.angle);
+    }
+  return r;
+}
+}  // namespace
+
+TEST(VehicleContact, VerticalForceContinuousAcrossTheContactPointJump) {
+  // At the jump the tread and the flange-root points touch together (both gaps 0) and only swap
+  // which one the table lists first, so an elastically pressed wheel carries the same load just
+  // before and just after it. Before the fix the table dropped the tread point right after the
+  // jump (it kept a second point only between nodes that both had it, and the next node's tread
+  // gap was beyond 0.1 mm): 145.8 → 49.3 kN on the left wheel over 2e-8 m. Bound 0.5 % of the
+  // load: over ±1e-8 m the online load changes by 60 kN/mm × 2e-8 m ≈ 1 N; what remains is the
+  // lookup within 1e-8 m of the jump's two nodes (exact solves) and the 1e-9 of the Hertz shapes.
+  const auto& c = crh380a();
+  double jump = 0.0;
+  for (const double j : c.table().jumps())
+    if (j > 3e-3 && j < 4e-3) jump = j;
+  ASSERT_GT(jump, 0.0) << "no contact-point jump between 3 and 4 mm";
+  const double d0 = c.staticApproach(65e3);
+  const PressedWheelset before = pressedAt(jump - 1e-8, d0), after = pressedAt(jump + 1e-8, d0);
+  std::printf("left wheel at the jump y = %.6f mm: Q %.1f kN before, %.1f kN after\n", 1e3 * jump, before.table[0] / 1e3,
+              after.table[0] / 1e3);
+  for (int side = 0; side < 2; ++side) EXPECT_NEAR(after.table[side], before.table[side], 5e-3 * before.table[side]) << side;
+}
+
+TEST(VehicleContact, TwoPointLoadSharingMatchesTheOnlineElasticContact) {
+  // Through the two-point region (3.10 – 3.94 mm, both sides of the jump, and mirrored for the
+  // right wheel) the table's wheel loads equal the exact geometry's at the same pressed pose.
+  // Tolerance 1.5 % of the load: the table interpolates each point's gap to 1 µm, its radius to
+  // 0.5 µm, its angle to 5e-4 rad; a point at normal penetration δn = 0.1 mm (the static
+  // approach) then carries N within 1.5 × 1 µm / δn = 1.5 %.
+  const auto& c = crh380a();
+  const double d0 = c.staticApproach(65e3);
+  double worst = 0.0;
+  for (double y = 3.10e-3; y <= 3.94e-3; y += 5e-6)
+    for (const double sign : {1.0, -1.0}) {
+      const PressedWheelset r = pressedAt(sign * y, d0);
+      for (int side = 0; side < 2; ++side) {
+        EXPECT_NEAR(r.table[side], r.online[side], 0.015 * r.online[side]) << sign * y << " side " << side;
+        worst = std::max(worst, std::abs(r.table[side] / r.online[side] - 1.0));
+      }
+    }
+  std::printf("two-point region: table vs online wheel load, worst %.3f %%\n", 100.0 * worst);
 }
