@@ -130,6 +130,25 @@ ContactPoint ContactGeometry::describe(const Frame& f, const Minimum& m) const {
   return c;
 }
 
+double ContactGeometry::rimGap(const Frame& f, double a, double b) const {
+  if (a > b) std::swap(a, b);
+  // Sampled at the scan spacing, then the largest sample's bracket refined (golden section).
+  const double h = options_.sampleSpacing;
+  const int n = std::max(2, static_cast<int>(std::ceil((b - a) / h)));
+  int best = 0;
+  double gBest = -kInf;
+  for (int k = 0; k <= n; ++k)
+    if (const double g = gap(f, a + (b - a) * k / n); std::isfinite(g) && g > gBest) gBest = g, best = k;
+  double lo = a + (b - a) * std::max(best - 1, 0) / n, hi = a + (b - a) * std::min(best + 1, n) / n;
+  const double k = 0.5 * (std::sqrt(5.0) - 1.0);
+  double c = hi - k * (hi - lo), d = lo + k * (hi - lo), gc = gap(f, c), gd = gap(f, d);
+  for (int i = 0; i < 48 && hi - lo > 1e-12; ++i) {
+    if (gc > gd) hi = d, d = c, gd = gc, c = hi - k * (hi - lo), gc = gap(f, c);
+    else lo = c, c = d, gc = gd, d = lo + k * (hi - lo), gd = gap(f, d);
+  }
+  return std::max({gBest, gc, gd});
+}
+
 ContactState ContactGeometry::evaluate(const WheelsetPose& pose, const RailDisplacements& rails) const {
   ContactState s;
   s.pose = pose;
@@ -143,6 +162,7 @@ ContactState ContactGeometry::evaluate(const WheelsetPose& pose, const RailDispl
     w.count = 1;
     if (n > 1 && m[1].gap <= std::max(m[0].gap, 0.0) + options_.twoPointTolerance) {
       w.points[1] = describe(f, m[1]);
+      w.points[1].rim = -rimGap(f, m[0].yWheel, m[1].yWheel);
       w.count = 2;
     }
   }
@@ -229,7 +249,8 @@ ContactTable::ContactTable(const ContactGeometry& geometry, double yMax, double 
     auto missed = [](const ContactPoint& a, const ContactPoint& b, const ContactPoint& c, bool gap) {
       return std::abs(0.5 * (a.radius + b.radius) - c.radius) > 5e-7 || std::abs(0.5 * (a.yRail + b.yRail) - c.yRail) > 1e-5 ||
              std::abs(0.5 * (a.angle + b.angle) - c.angle) > 5e-4 ||
-             (gap && std::abs(0.5 * (a.penetration + b.penetration) - c.penetration) > 1e-6);
+             (gap && (std::abs(0.5 * (a.penetration + b.penetration) - c.penetration) > 1e-6 ||
+                      std::abs(0.5 * (a.rim + b.rim) - c.rim) > 1e-6));
     };
     for (int s = 0; s < 2; ++s) {
       const WheelContact &a = p.wheel[s], &b = q.wheel[s], &c = m.wheel[s];
@@ -343,7 +364,7 @@ ContactState ContactTable::lookup(double yq) const {
       w.points[1] = ContactPoint{l(p.yWheel, q.yWheel), l(p.yRail, q.yRail), 0.0, l(p.angle, q.angle),
                                  l(p.radius, q.radius), l(p.curvWheelLateral, q.curvWheelLateral),
                                  l(p.curvWheelRolling, q.curvWheelRolling), l(p.curvRailLateral, q.curvRailLateral),
-                                 0.0, l(p.penetration, q.penetration)};
+                                 0.0, l(p.penetration, q.penetration), l(p.rim, q.rim)};
       w.count = 2;
     }
   }

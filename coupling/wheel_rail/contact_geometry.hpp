@@ -58,6 +58,12 @@ struct ContactPoint {
   // radius r/cosδ_w, δ_w the profile slope angle), rail lateral from its profile, rail rolling 0.
   double curvWheelLateral = 0, curvWheelRolling = 0, curvRailLateral = 0, curvRailRolling = 0;
   double penetration = 0;  // −(vertical gap) [m]; 0 at a rigid contact
+  // A second point only: −(vertical gap) at the rim of its basin, the highest point of the gap
+  // between it and the first point [m] (≤ penetration). An elastic approach beyond the rim
+  // merges the two penetrated regions; where the second local minimum is born or dies (a
+  // saddle-node of the gap, at a gap that can be well inside the approach) the rim meets the
+  // minimum, so a load taken from the depth below the rim vanishes there continuously.
+  double rim = 0;
 };
 
 struct WheelContact {
@@ -104,6 +110,7 @@ class ContactGeometry {
   double gap(const Frame& f, double yWheel, double* yRail = nullptr, double* x = nullptr) const;
   int minima(const Frame& f, std::array<Minimum, 8>& out) const;  // sorted by gap
   ContactPoint describe(const Frame& f, const Minimum& m) const;
+  double rimGap(const Frame& f, double a, double b) const;  // largest gap over wheel sections [a, b]
 
   Profile wheel_, rail_;
   TrackWheelsetGeometry geometry_;
@@ -125,12 +132,12 @@ class ContactGeometry {
 // gap its approach closes, and under dynamic loads the approach exceeds 0.1 mm (0.1 mm at 65 kN,
 // 0.28 mm at 300 kN on the tread); 1 mm is the approach of ~2 MN, far beyond any wheel load.
 // Where a point is born or vanishes the table is refined down to 10 nm (at the window's edge
-// it carries nothing; a local minimum that is born inside the approach is a limitation of the
-// point-contact model, the same online). The second point's gap, rail position, angle and
-// radius are refined like the first point's (linear-interpolation error ≤ 1 µm in gap). Across
-// a contact-point jump the two points swap roles (tread first → flange root first), both
-// present on both sides, so an elastic evaluation is continuous there. lookup() does not
-// allocate.
+// it carries nothing; a local minimum born or dying inside the approach has a zero basin below
+// its rim, which the normal contact's rim rule makes carry nothing there either). The second point's gap, rail position, angle and
+// radius and its rim (ContactPoint::rim) are refined like the first point's (linear-
+// interpolation error ≤ 1 µm in gap and rim). Across a contact-point jump the two points swap
+// roles (tread first → flange root first), both present on both sides, so an elastic evaluation
+// (wheelset_contact.hpp) is continuous there. lookup() does not allocate.
 class ContactTable {
  public:
   static constexpr double kSecondPointWindow = 1e-3;  // m, see above

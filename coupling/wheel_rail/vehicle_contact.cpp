@@ -75,7 +75,9 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
     // first (the two swap at a contact-point jump).
     for (int i = 1; i < w.count; ++i) {
       const double Yi = sigma * (geometry_.wheelOffset() + w.points[i].yWheel);
-      s.wheel[side].points[i].penetration += (Yi - Yc) * (s.pose.roll - m.roll);
+      const double shift = (Yi - Yc) * (s.pose.roll - m.roll);  // the rim lies between: shifted alike (first order)
+      s.wheel[side].points[i].penetration += shift;
+      s.wheel[side].points[i].rim += shift;
     }
   }
   s.pose.y = y;

@@ -20,11 +20,51 @@ Curvatures curvaturesOf(const ContactPoint& p) {
   return {p.curvWheelRolling, p.curvWheelLateral, p.curvRailRolling, p.curvRailLateral};
 }
 
+// Normal forces of a wheel's points at the vertical approach d (see the header): Hertz
+// H_i(x) = k_i (x cosδ_i)^1.5 at the depth x below point i; a single point N_0 = H_0(d − g_0); two
+// points with the rim r between them
+//   N_i = H_i(min(d, r) − g_i) + w_i [H_i(d − g_i) − H_i(r − g_i)]  (the bracket only for d > r),
+//   w_i = (r − g_i) / Σ_j (r − g_j)   (the depths of the two basins below the rim).
+// Each N_i and its slope dN_i/dd are continuous in d, g_i and r, and the pair is symmetric in
+// the two points.
+struct PointLoads {
+  std::array<double, 2> N{}, slope{};
+};
+PointLoads pointLoads(int n, double d, const std::array<double, 2>& g, const std::array<double, 2>& c, const std::array<double, 2>& k,
+                      double rim) {
+  PointLoads out;
+  auto H = [&](int i, double x, double& dH) {
+    if (x <= 0.0) return dH = 0.0;
+    const double s = std::sqrt(x * c[i]);
+    dH = 1.5 * k[i] * c[i] * s;
+    return k[i] * x * c[i] * s;
+  };
+  if (n < 2) {
+    if (n == 1) out.N[0] = H(0, d - g[0], out.slope[0]);
+    return out;
+  }
+  const std::array<double, 2> depth{std::max(rim - g[0], 0.0), std::max(rim - g[1], 0.0)};
+  const double sum = depth[0] + depth[1];
+  for (int i = 0; i < 2; ++i) {
+    double dH = 0.0;
+    if (d <= rim) {
+      out.N[i] = H(i, d - g[i], dH);
+      out.slope[i] = dH;
+    } else {
+      const double w = sum > 0.0 ? depth[i] / sum : 0.5;
+      double dRim = 0.0;
+      const double atRim = H(i, rim - g[i], dRim);
+      out.N[i] = atRim + w * (H(i, d - g[i], dH) - atRim);
+      out.slope[i] = w * dH;
+    }
+  }
+  return out;
+}
+
 // Normal contact of one wheel with prescribed vertical load Q (see the header): finds the
-// vertical approach δ_w with Σ N_i(δ_w) cosδ_i = Q, N_i = k_i ((δ_w − g_i) cosδ_i)^1.5, and fills
-// the patches. f(δ_w) = Σ N_i cosδ_i is increasing and convex in δ_w, so Newton started to the
-// right of the root (where f ≥ Q) moves monotonically down onto it; it is kept inside the
-// bracket [lo, hi] anyway, with bisection as the fallback, against rounding near the kinks g_i.
+// vertical approach δ_w with Σ N_i(δ_w) cosδ_i = Q (pointLoads) and fills the patches.
+// f(δ_w) = Σ N_i cosδ_i is increasing in δ_w; Newton is kept inside the bracket [lo, hi], with
+// bisection as the fallback, against rounding near the kinks g_i and the rim.
 void loadWheel(const WheelContact& contact, double Q, const Material& material, WheelResult& w) {
   const int n = contact.count;
   // The patch shape (the costly part of Hertz) is solved once per point, not per iteration.
@@ -32,31 +72,28 @@ void loadWheel(const WheelContact& contact, double Q, const Material& material, 
   std::optional<HertzContact> h1;
   if (n > 1) h1.emplace(curvaturesOf(contact.points[1]), material);
   const auto hertz = [&](int i) -> const HertzContact& { return i == 0 ? h0 : *h1; };
-  std::array<double, 2> g{}, c{};
+  std::array<double, 2> g{}, c{}, k{};
   for (int i = 0; i < n; ++i) {
     g[i] = -contact.points[i].penetration;
     c[i] = std::cos(contact.points[i].angle);
+    k[i] = hertz(i).stiffness();
     // A contact normal at or beyond the horizontal cannot carry vertical load; the geometry never
     // reports one (z(y) profiles), so this is a guard, not a case.
     if (!(c[i] > 0.0)) throw std::invalid_argument("WheelsetContact: contact angle beyond ±90°");
   }
+  const double rim = n > 1 ? -contact.points[1].rim : 0.0;
   auto total = [&](double d, double* slope) {
+    const PointLoads L = pointLoads(n, d, g, c, k, rim);
     double f = 0.0, df = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double dn = (d - g[i]) * c[i];
-      if (dn <= 0.0) continue;
-      const double N = hertz(i).fromPenetration(dn).normal_force;
-      f += N * c[i];
-      df += 1.5 * N / dn * c[i] * c[i];
-    }
+    for (int i = 0; i < n; ++i) f += L.N[i] * c[i], df += L.slope[i] * c[i];
     if (slope) *slope = df;
     return f;
   };
-  // Bracket: at the smallest gap nothing is loaded (f = 0 < Q); with point 0 alone carrying Q
-  // (N cosδ = Q) the total is ≥ Q.
-  const int i0 = (n > 1 && g[1] < g[0]) ? 1 : 0;
-  double lo = g[i0];
-  double hi = g[i0] + std::pow(Q / (c[i0] * hertz(i0).stiffness()), 2.0 / 3.0) / c[i0];
+  // Bracket: at the smallest gap nothing is loaded (f = 0 < Q); hi from point 0 alone carrying Q,
+  // widened until the total reaches Q (the merged share w_0 < 1 can leave it short).
+  double lo = n > 1 ? std::min(g[0], g[1]) : g[0];
+  double hi = g[0] + std::pow(Q / (c[0] * k[0]), 2.0 / 3.0) / c[0];
+  for (int it = 0; it < 60 && total(hi, nullptr) < Q; ++it) hi = lo + 2.0 * (hi - lo);
   double d = hi;
   for (int it = 0; it < 200; ++it) {
     double df = 0.0;
@@ -70,11 +107,12 @@ void loadWheel(const WheelContact& contact, double Q, const Material& material, 
   }
   w.approach = d;
   w.count = n;
+  const PointLoads L = pointLoads(n, d, g, c, k, rim);
   for (int i = 0; i < n; ++i) {
     PointResult& p = w.points[i];
     p.gap = g[i];
-    p.normalPenetration = (d - g[i]) * c[i];
-    p.patch = hertz(i).fromPenetration(p.normalPenetration);
+    p.patch = hertz(i).fromForce(L.N[i]);
+    p.normalPenetration = L.N[i] > 0.0 ? p.patch.penetration : (std::min(d, n > 1 ? rim : d) - g[i]) * c[i];
   }
 }
 
@@ -84,15 +122,25 @@ void approachWheel(const WheelContact& contact, double d, const Material& materi
   w.approach = d;
   w.count = contact.count;
   w.verticalLoad = 0.0;
-  for (int i = 0; i < contact.count; ++i) {
+  const int n = contact.count;
+  std::array<std::optional<HertzContact>, 2> h{};
+  std::array<double, 2> g{}, c{}, k{};
+  for (int i = 0; i < n; ++i) {
+    const ContactPoint& q = contact.points[i];
+    c[i] = std::cos(q.angle);
+    if (!(c[i] > 0.0)) throw std::invalid_argument("WheelsetContact: contact angle beyond ±90°");
+    g[i] = -q.penetration;
+    h[i].emplace(shapes.contact(curvaturesOf(q), material));
+    k[i] = h[i]->stiffness();
+  }
+  const double rim = n > 1 ? -contact.points[1].rim : 0.0;
+  const PointLoads L = pointLoads(n, d, g, c, k, rim);
+  for (int i = 0; i < n; ++i) {
     PointResult& p = w.points[i];
-    const ContactPoint& g = contact.points[i];
-    const double c = std::cos(g.angle);
-    if (!(c > 0.0)) throw std::invalid_argument("WheelsetContact: contact angle beyond ±90°");
-    p.gap = -g.penetration;
-    p.normalPenetration = (d - p.gap) * c;
-    p.patch = p.normalPenetration > 0.0 ? shapes.contact(curvaturesOf(g), material).fromPenetration(p.normalPenetration) : ContactPatch{};
-    w.verticalLoad += p.patch.normal_force * c;
+    p.gap = g[i];
+    p.patch = L.N[i] > 0.0 ? h[i]->fromForce(L.N[i]) : ContactPatch{};
+    p.normalPenetration = L.N[i] > 0.0 ? p.patch.penetration : (std::min(d, n > 1 ? rim : d) - g[i]) * c[i];
+    w.verticalLoad += p.patch.normal_force * c[i];
   }
 }
 

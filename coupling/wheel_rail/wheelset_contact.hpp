@@ -41,14 +41,30 @@
 // penetration (δ_w − g_i) cosδ_i — the vertical approach projected on the normal; first order
 // in the approach (tens of µm at 10–100 kN, against profile radii of 10 mm and more), so the
 // change of the contact point and angle with the approach is neglected — and the Hertz force
-// N_i = HertzContact(curvatures of i).fromPenetration(that). δ_w solves Σ_i N_i cosδ_i = Q
+// H_i = HertzContact(curvatures of i).fromPenetration(that).
+// Two points: the second has a rim r (ContactPoint::rim: the highest gap between the two points
+// on the wheel). For δ_w ≤ r the two penetrated regions are apart: N_i = H_i(δ_w − g_i). Beyond
+// the rim they merge into one region, which no point-contact theory describes; its load
+// increment is shared by the depths of the two basins below the rim,
+//   N_i = H_i(r − g_i) + w_i [H_i(δ_w − g_i) − H_i(r − g_i)],  w_i = (r − g_i) / Σ_j (r − g_j).
+// Why: on flat, nearly conformal treads (S1002 / UIC60 1:40 at 1353 mm back-to-back: a rim only
+// 4 µm above the tread and flange-root points at their jump, against a 0.1 mm approach) a local
+// minimum of the gap is born or dies (saddle-node) well inside the approach, and two independent
+// Hertz patches then switch on or off with tens of kN (+37 kN, −113 kN at the static load) and
+// jump again where the points swap roles. With the rule the loads are continuous in δ_w and the
+// pose everywhere: a point being born or dying has a zero basin (w → 0, H_i(r − g_i) → 0), the
+// pair is symmetric, and a single point keeps the plain Hertz force. Not a validated conformal
+// contact model (Kik–Piotrowski or a discretised patch would be): the merged share is an
+// interpolation between the two Hertz stiffnesses, chosen once, not fitted.
+// The patch of each point is HertzContact::fromForce(N_i). δ_w solves Σ_i N_i cosδ_i = Q
 // (monotone increasing in δ_w; bracketed Newton to 1e-13 relative in the force). The
 // vertical component of the tangential forces (σ sinδ Fy per point) is NOT included in that
 // balance (it would couple N and the creep forces into an iteration); it is in the track-frame
 // resultant, WheelResult::force[2] = Q + Σ σ sinδ Fy.
 // Limitation: the pose is the RIGID one, so once the flange touches, the rigid wheel rides on
-// its flange and the tread is lifted — unless the tread is within twoPointTolerance it has no
-// point and carries nothing, where elastic contact would share the load.
+// its flange and the tread is lifted — unless the tread is a second local minimum within
+// twoPointTolerance (the vehicle's table: within 1 mm) it has no point and carries nothing,
+// where elastic contact would share the load.
 // Q = 0, or a wheel with no contact (count 0, "lifted"), gives zero forces.
 #include <array>
 
@@ -128,8 +144,8 @@ class WheelsetContact {
                           const std::array<double, 2>& verticalLoad, double friction) const;
 
   // The same with a prescribed vertical approach δ_w per wheel (m) instead of the load: each
-  // point i of wheel w is loaded by Hertz at the normal penetration (δ_w − g_i) cosδ_i (the
-  // dynamic vehicle, whose wheelset z and roll give the approach); WheelResult::verticalLoad is
+  // point i of wheel w is loaded by Hertz at the normal penetration (δ_w − g_i) cosδ_i, two
+  // merged points by the rim rule above (the dynamic vehicle, whose wheelset z and roll give the approach); WheelResult::verticalLoad is
   // then the Σ N_i cosδ_i this gives. A wheel whose points all stay open carries nothing. The
   // patch shapes come from a HertzShapeTable (1e-9 of the exact solve, no iteration).
   WheelsetResult evaluateApproach(const ContactState& rigid, const WheelsetKinematics& kinematics,

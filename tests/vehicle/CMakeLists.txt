@@ -38,3 +38,7 @@ hstsim_add_gtest(test_integrators
   SOURCES test_integrators.cpp
   LIBS hstsim_coupling hstsim_io
   LABELS validation)
+hstsim_add_gtest(test_two_point_curving
+  SOURCES test_two_point_curving.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "vehicle_fixtures.hpp"
 
@@ -105,36 +106,58 @@ PressedWheelset pressedAt(double y, double d0) {
   wr::WheelsetPose p = online.solve(y).pose;
   p.z -= d0;
   const wr::ContactState e = online.evaluate(p);
-  for (int side = 0; side < 2; ++side)
-    for (int i = 0; i < e.wheel[side].count; ++i) {
-      const wr::ContactPoint& q = e.wheel[side].points[i];
-      const double pen = q.penetration * std::cos(q.angle);
-      if (pen <= 0.0) continue;
+  // The normal contact's rule (wheelset_contact.hpp), written out again: Hertz H_i at the depth
+  // below each point; with two points, above the rim of the second's basin the increment is
+  // shared by the basins' depths below the rim.
+  for (int side = 0; side < 2; ++side) {
+    const wr::WheelContact& w = e.wheel[side];
+    auto H = [&](int i, double depth) {
+      const wr::ContactPoint& q = w.points[i];
+      if (depth <= 0.0) return 0.0;
       const wr::HertzContact h({q.curvWheelRolling, q.curvWheelLateral, q.curvRailRolling, q.curvRailLateral}, wr::Material{});
-      r.online[side] += h.fromPenetration(pen).normal_force * std::cos(q.angle);
+      return h.fromPenetration(depth * std::cos(q.angle)).normal_force * std::cos(q.angle);
+    };
+    if (w.count == 1) r.online[side] = H(0, w.points[0].penetration);
+    if (w.count != 2) continue;
+    // Depths at the pressed pose: penetration_i below point i; the rim lies rim above the surface
+    // (penetration of the rim, −gap there).
+    const double rim = w.points[1].rim;
+    if (rim <= 0.0) {  // separate patches
+      r.online[side] = H(0, w.points[0].penetration) + H(1, w.points[1].penetration);
+      continue;
     }
+    const double b0 = w.points[0].penetration - rim, b1 = w.points[1].penetration - rim;  // basin depths below the rim
+    const double w0 = b0 + b1 > 0.0 ? b0 / (b0 + b1) : 0.5;
+    r.online[side] = H(0, b0) + H(1, b1) + w0 * (H(0, w.points[0].penetration) - H(0, b0)) +
+                     (1.0 - w0) * (H(1, w.points[1].penetration) - H(1, b1));
+  }
   return r;
 }
 }  // namespace
 
-TEST(VehicleContact, VerticalForceContinuousAcrossTheContactPointJump) {
-  // At the jump the tread and the flange-root points touch together (both gaps 0) and only swap
-  // which one the table lists first, so an elastically pressed wheel carries the same load just
-  // before and just after it. Before the fix the table dropped the tread point right after the
-  // jump (it kept a second point only between nodes that both had it, and the next node's tread
-  // gap was beyond 0.1 mm): 145.8 → 49.3 kN on the left wheel over 2e-8 m. Bound 0.5 % of the
-  // load: over ±1e-8 m the online load changes by 60 kN/mm × 2e-8 m ≈ 1 N; what remains is the
-  // lookup within 1e-8 m of the jump's two nodes (exact solves) and the 1e-9 of the Hertz shapes.
+TEST(VehicleContact, VerticalForceContinuousThroughTheTwoPointRegion) {
+  // The pressed wheel's load is continuous where the second point is born (3.081 mm: a local
+  // minimum of the gap appears at 0.023 mm, inside the 0.1 mm approach), where the points swap
+  // roles at the contact-point jump (3.672 mm, both gaps 0) and where the second point dies
+  // (3.953 mm, at 0.010 mm). Before: +37 kN at the birth (two independent Hertz patches), 145.8
+  // → 49.3 kN at the jump (the table lost the tread point right after it), −113 kN at the death.
+  // Bound 0.5 % of the load over ±1e-8 m: the load's slope here is at most 120 kN/mm (2 N over
+  // 2e-8 m); what remains is the lookup next to exact nodes and the 1e-9 of the Hertz shapes.
   const auto& c = crh380a();
-  double jump = 0.0;
+  std::vector<double> events;
   for (const double j : c.table().jumps())
-    if (j > 3e-3 && j < 4e-3) jump = j;
-  ASSERT_GT(jump, 0.0) << "no contact-point jump between 3 and 4 mm";
+    if (j > 3e-3 && j < 4e-3) events.push_back(j);
+  const auto& nodes = c.table().nodes();
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+    if (nodes[i] > 3e-3 && nodes[i] < 4e-3 && c.table().lookup(nodes[i]).wheel[0].count != c.table().lookup(nodes[i + 1]).wheel[0].count)
+      events.push_back(0.5 * (nodes[i] + nodes[i + 1]));
+  ASSERT_EQ(events.size(), 3u) << "expected the birth, the jump and the death of the second point";
   const double d0 = c.staticApproach(65e3);
-  const PressedWheelset before = pressedAt(jump - 1e-8, d0), after = pressedAt(jump + 1e-8, d0);
-  std::printf("left wheel at the jump y = %.6f mm: Q %.1f kN before, %.1f kN after\n", 1e3 * jump, before.table[0] / 1e3,
-              after.table[0] / 1e3);
-  for (int side = 0; side < 2; ++side) EXPECT_NEAR(after.table[side], before.table[side], 5e-3 * before.table[side]) << side;
+  for (const double y : events) {
+    const PressedWheelset before = pressedAt(y - 1e-8, d0), after = pressedAt(y + 1e-8, d0);
+    std::printf("left wheel at y = %.6f mm: Q %.2f kN before, %.2f kN after\n", 1e3 * y, before.table[0] / 1e3, after.table[0] / 1e3);
+    for (int side = 0; side < 2; ++side) EXPECT_NEAR(after.table[side], before.table[side], 5e-3 * before.table[side]) << y << " " << side;
+  }
 }
 
 TEST(VehicleContact, TwoPointLoadSharingMatchesTheOnlineElasticContact) {

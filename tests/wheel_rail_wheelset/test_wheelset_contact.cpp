@@ -230,9 +230,22 @@ TEST(WheelsetContact, TwoPointContactSharesTheLoad) {
     EXPECT_GT(p.patch.normal_force, 0.0);
     EXPECT_GT(q.patch.normal_force, 0.0);
     EXPECT_LE(p.gap, q.gap);
-    // Same vertical approach: each penetration is (δ_w − g_i) cosδ_i.
-    EXPECT_NEAR(p.normalPenetration / std::cos(p.geometry.angle) + p.gap,
-                q.normalPenetration / std::cos(q.geometry.angle) + q.gap, 1e-15);
+    // Same vertical approach δ_w for both points. Below the rim r of the second point's basin
+    // (the regions apart) each is Hertz at (δ_w − g_i) cosδ_i; beyond it the merged increment is
+    // shared by the basins' depths r − g_i (wheelset_contact.hpp), written out here again.
+    const double d = w.approach, r = -q.geometry.rim;
+    EXPECT_GE(r, q.gap);
+    auto H = [&s](const wr::PointResult& x, double depth) {
+      const wr::ContactPoint& g = x.geometry;
+      const wr::HertzContact h({g.curvWheelRolling, g.curvWheelLateral, g.curvRailRolling, g.curvRailLateral}, s.steel);
+      return depth > 0.0 ? h.fromPenetration(depth * std::cos(g.angle)).normal_force : 0.0;
+    };
+    const double b0 = r - p.gap, b1 = r - q.gap, w0 = b0 / (b0 + b1);
+    const double N0 = d <= r ? H(p, d - p.gap) : H(p, b0) + w0 * (H(p, d - p.gap) - H(p, b0));
+    const double N1 = d <= r ? H(q, d - q.gap) : H(q, b1) + (1.0 - w0) * (H(q, d - q.gap) - H(q, b1));
+    // 1e-9: the load solve's 1e-13 and the Hertz shape solves' round-off.
+    EXPECT_NEAR(p.patch.normal_force, N0, 1e-9 * kQ);
+    EXPECT_NEAR(q.patch.normal_force, N1, 1e-9 * kQ);
     EXPECT_NEAR(verticalNormal(w), kQ, 1e-9 * kQ);
   }
   EXPECT_GE(found, 2);
