@@ -75,9 +75,11 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
     // first (the two swap at a contact-point jump).
     for (int i = 1; i < w.count; ++i) {
       const double Yi = sigma * (geometry_.wheelOffset() + w.points[i].yWheel);
-      const double shift = (Yi - Yc) * (s.pose.roll - m.roll);  // the rim lies between: shifted alike (first order)
+      const double shift = (Yi - Yc) * (s.pose.roll - m.roll);
       s.wheel[side].points[i].penetration += shift;
-      s.wheel[side].points[i].rim += shift;
+      // The rim lies between the two points (its position is not stored): taken midway, which
+      // is symmetric in the two, so its approach is the same whichever point the table lists first.
+      s.wheel[side].points[i].rim += 0.5 * shift;
     }
   }
   s.pose.y = y;

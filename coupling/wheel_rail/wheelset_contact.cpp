@@ -35,9 +35,9 @@ PointLoads pointLoads(int n, double d, const std::array<double, 2>& g, const std
   PointLoads out;
   auto H = [&](int i, double x, double& dH) {
     if (x <= 0.0) return dH = 0.0;
-    const double s = std::sqrt(x * c[i]);
-    dH = 1.5 * k[i] * c[i] * s;
-    return k[i] * x * c[i] * s;
+    const double N = k[i] * std::pow(x * c[i], 1.5);  // as HertzContact::fromPenetration
+    dH = 1.5 * N / x;
+    return N;
   };
   if (n < 2) {
     if (n == 1) out.N[0] = H(0, d - g[0], out.slope[0]);

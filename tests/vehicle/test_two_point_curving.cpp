@@ -60,7 +60,7 @@ TEST(TwoPointCurving, WheelLoadsStayQuasiStaticInTheTwoPointRegion) {
   // wheel with a = g·0.031/1.5 and the car's CoG ≈ 1.5 m over 2b0 = 1.5 m: ≈ 3 kN; the
   // curve entry's transient is allowed the dynamic share of the straight-track run with
   // irregularities (51–79 kN about 65 kN: ±14 kN), here on perfect rails; 20 kN covers both
-  // (measured on this run: 59–72 kN).
+  // (measured on this run: 59.3–71.8 kN).
   for (int j = 0; j < 8; ++j) {
     std::printf("wheel %d: static %.1f kN, raw Q %.1f .. %.1f kN\n", j, Q0[j] / 1e3, lo[j] / 1e3, hi[j] / 1e3);
     EXPECT_GT(lo[j], Q0[j] - 20e3) << "wheel " << j;
