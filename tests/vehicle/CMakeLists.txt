@@ -42,3 +42,7 @@ hstsim_add_gtest(test_flexible_carbody
   SOURCES test_flexible_carbody.cpp
   LIBS hstsim_coupling hstsim_io
   LABELS validation)
+hstsim_add_gtest(test_two_point_curving
+  SOURCES test_two_point_curving.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)

@@ -2,7 +2,11 @@
 // wheelset evaluation they use.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "vehicle_fixtures.hpp"
 
@@ -66,4 +70,112 @@ TEST(VehicleContact, StaticReferenceAndRailMotion) {
   vh::WheelsetMotion far = m;
   far.y = 0.02;
   EXPECT_THROW(c.evaluate(far, f), std::runtime_error);
+}
+
+namespace {
+// The CRH380A-like pair (S1002 / UIC60 1:40, 1353 mm back-to-back, r0 0.43 m): tread contact
+// on the left wheel from the centre to y = 3.081 mm, two points (tread + flange root) from there
+// to 3.953 mm with the contact-point jump (tread first → root first) at 3.672 mm, root alone
+// beyond. The car on a curve with cant excess sits in that region.
+const wr::TableVehicleContact& crh380a() {
+  static const auto* c = new wr::TableVehicleContact(vehicle_test::crh380aContact());
+  return *c;
+}
+
+// Vertical force on each wheel of the wheelset at lateral position y, lowered by the static
+// approach d0 from the rigid pose of the table: through TableVehicleContact::evaluate, and
+// independently from the exact online geometry at that pose (ContactGeometry::evaluate, every
+// local minimum within the table's second-point window) with exact Hertz at each point's
+// normal penetration.
+struct PressedWheelset {
+  std::array<double, 2> table{}, online{};
+};
+PressedWheelset pressedAt(double y, double d0) {
+  const auto& c = crh380a();
+  const auto s = c.table().lookup(y);
+  vh::WheelsetMotion m;
+  m.static_approach = {d0, d0};
+  m.y = y, m.z = s.pose.z - c.table().lookup(0.0).pose.z, m.roll = s.pose.roll;
+  vh::WheelsetForces f;
+  c.evaluate(m, f);
+  PressedWheelset r;
+  for (int side = 0; side < 2; ++side) r.table[side] = f.wheel[side].force[2];
+  wr::ContactOptions window = c.geometry().options();
+  window.twoPointTolerance = wr::ContactTable::kSecondPointWindow;
+  const wr::ContactGeometry online = c.geometry().withOptions(window);
+  wr::WheelsetPose p = online.solve(y).pose;
+  p.z -= d0;
+  const wr::ContactState e = online.evaluate(p);
+  // The normal contact's rule (wheelset_contact.hpp), written out again: Hertz H_i at the depth
+  // below each point; with two points, above the rim of the second's basin the increment is
+  // shared by the basins' depths below the rim.
+  for (int side = 0; side < 2; ++side) {
+    const wr::WheelContact& w = e.wheel[side];
+    auto H = [&](int i, double depth) {
+      const wr::ContactPoint& q = w.points[i];
+      if (depth <= 0.0) return 0.0;
+      const wr::HertzContact h({q.curvWheelRolling, q.curvWheelLateral, q.curvRailRolling, q.curvRailLateral}, wr::Material{});
+      return h.fromPenetration(depth * std::cos(q.angle)).normal_force * std::cos(q.angle);
+    };
+    if (w.count == 1) r.online[side] = H(0, w.points[0].penetration);
+    if (w.count != 2) continue;
+    // Depths at the pressed pose: penetration_i below point i; the rim lies rim above the surface
+    // (penetration of the rim, −gap there).
+    const double rim = w.points[1].rim;
+    if (rim <= 0.0) {  // separate patches
+      r.online[side] = H(0, w.points[0].penetration) + H(1, w.points[1].penetration);
+      continue;
+    }
+    const double b0 = w.points[0].penetration - rim, b1 = w.points[1].penetration - rim;  // basin depths below the rim
+    const double w0 = b0 + b1 > 0.0 ? b0 / (b0 + b1) : 0.5;
+    r.online[side] = H(0, b0) + H(1, b1) + w0 * (H(0, w.points[0].penetration) - H(0, b0)) +
+                     (1.0 - w0) * (H(1, w.points[1].penetration) - H(1, b1));
+  }
+  return r;
+}
+}  // namespace
+
+TEST(VehicleContact, VerticalForceContinuousThroughTheTwoPointRegion) {
+  // The pressed wheel's load is continuous where the second point is born (3.081 mm: a local
+  // minimum of the gap appears at 0.023 mm, inside the 0.1 mm approach), where the points swap
+  // roles at the contact-point jump (3.672 mm, both gaps 0) and where the second point dies
+  // (3.953 mm, at 0.010 mm). Before: +37 kN at the birth (two independent Hertz patches), 145.8
+  // → 49.3 kN at the jump (the table lost the tread point right after it), −113 kN at the death.
+  // Bound 0.5 % of the load over ±1e-8 m: the load's slope here is at most 120 kN/mm (2 N over
+  // 2e-8 m); what remains is the lookup next to exact nodes and the 1e-9 of the Hertz shapes.
+  const auto& c = crh380a();
+  std::vector<double> events;
+  for (const double j : c.table().jumps())
+    if (j > 3e-3 && j < 4e-3) events.push_back(j);
+  const auto& nodes = c.table().nodes();
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
+    if (nodes[i] > 3e-3 && nodes[i] < 4e-3 && c.table().lookup(nodes[i]).wheel[0].count != c.table().lookup(nodes[i + 1]).wheel[0].count)
+      events.push_back(0.5 * (nodes[i] + nodes[i + 1]));
+  ASSERT_EQ(events.size(), 3u) << "expected the birth, the jump and the death of the second point";
+  const double d0 = c.staticApproach(65e3);
+  for (const double y : events) {
+    const PressedWheelset before = pressedAt(y - 1e-8, d0), after = pressedAt(y + 1e-8, d0);
+    std::printf("left wheel at y = %.6f mm: Q %.2f kN before, %.2f kN after\n", 1e3 * y, before.table[0] / 1e3, after.table[0] / 1e3);
+    for (int side = 0; side < 2; ++side) EXPECT_NEAR(after.table[side], before.table[side], 5e-3 * before.table[side]) << y << " " << side;
+  }
+}
+
+TEST(VehicleContact, TwoPointLoadSharingMatchesTheOnlineElasticContact) {
+  // Through the two-point region (3.10 – 3.94 mm, both sides of the jump, and mirrored for the
+  // right wheel) the table's wheel loads equal the exact geometry's at the same pressed pose.
+  // Tolerance 1.5 % of the load: the table interpolates each point's gap to 1 µm, its radius to
+  // 0.5 µm, its angle to 5e-4 rad; a point at normal penetration δn = 0.1 mm (the static
+  // approach) then carries N within 1.5 × 1 µm / δn = 1.5 %.
+  const auto& c = crh380a();
+  const double d0 = c.staticApproach(65e3);
+  double worst = 0.0;
+  for (double y = 3.10e-3; y <= 3.94e-3; y += 5e-6)
+    for (const double sign : {1.0, -1.0}) {
+      const PressedWheelset r = pressedAt(sign * y, d0);
+      for (int side = 0; side < 2; ++side) {
+        EXPECT_NEAR(r.table[side], r.online[side], 0.015 * r.online[side]) << sign * y << " side " << side;
+        worst = std::max(worst, std::abs(r.table[side] / r.online[side] - 1.0));
+      }
+    }
+  std::printf("two-point region: table vs online wheel load, worst %.3f %%\n", 100.0 * worst);
 }
