@@ -2,7 +2,7 @@
 // (7 bodies x 6 DOF, library car ends) at 350 km/h on straight track with TB/T 3352
 // irregularities, S1002 / UIC60 1:40 contact table, Polach creep, Zhai at 0.25 ms, 1 ms macro
 // steps (the partitions' exchange interval); and 16 cars in P = 2 partitions on 1 and 2
-// threads. Prints the wall time per car and simulated second (best of 3, outputs not written).
+// threads. Prints the wall time per car and simulated second (best of 5, outputs not written).
 // Not a test.   bench_train_multibody [simulated seconds = 2]
 #include <omp.h>
 
@@ -56,7 +56,7 @@ double secondsPerCarSecond(const Setup& s, std::size_t cars, int partitions, int
   omp_set_num_threads(threads);
   const auto cfg = formation(cars, partitions);
   double best = 1e30;
-  for (int rep = 0; rep < 3; ++rep) {
+  for (int rep = 0; rep < 5; ++rep) {
     train::MultibodyTrain t("multibody_train", cfg, s.contact, s.line, &s.irregularity);
     t.initialize(0.0);
     const long steps = std::lround(duration / 1e-3);
