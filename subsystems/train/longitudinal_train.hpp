@@ -102,6 +102,23 @@ struct ForceProgramme {
   double at(double t) const;
 };
 
+// The formation checks both train models make: every car names a type in car_types (anything
+// with a `name`), every force programme a car of the formation.
+template <class V, class CarType>
+void checkFormation(V& v, const std::vector<std::string>& formation, const std::vector<CarType>& car_types,
+                    const std::vector<ForceProgramme>& forces) {
+  std::string unknown;
+  for (const std::string& f : formation) {
+    bool found = false;
+    for (const CarType& t : car_types) found = found || t.name == f;
+    if (!found && unknown.empty()) unknown = f;
+  }
+  v.check(unknown.empty(), "formation", "car type '" + unknown + "' is not in car_types");
+  bool cars_exist = true;
+  for (const ForceProgramme& f : forces) cars_exist = cars_exist && f.car < static_cast<int>(formation.size());
+  v.check(cars_exist, "forces", "a force programme names a car beyond the formation (cars are 0 .. count-1 from the lead)");
+}
+
 enum class TrainScheme { kCyclic, kMonolithic };
 enum class CarIntegrator { kExplicit, kImplicit };
 
@@ -136,16 +153,7 @@ struct LongitudinalTrainConfig {
     v.optional("lead_chainage", lead_chainage, {"m", "Chainage of the lead car's centre at t = 0"});
     v.section("line", line, {"", "Line geometry (its vertical profile gives the grade force)"});
     v.check(partitions <= static_cast<int>(formation.size()), "partitions", "cannot exceed the number of cars");
-    std::string unknown;
-    for (const std::string& f : formation) {
-      bool found = false;
-      for (const LongitudinalCarType& t : car_types) found = found || t.name == f;
-      if (!found && unknown.empty()) unknown = f;
-    }
-    v.check(unknown.empty(), "formation", "car type '" + unknown + "' is not in car_types");
-    bool cars_exist = true;
-    for (const ForceProgramme& f : forces) cars_exist = cars_exist && f.car < static_cast<int>(formation.size());
-    v.check(cars_exist, "forces", "a force programme names a car beyond the formation (cars are 0 .. count-1 from the lead)");
+    checkFormation(v, formation, car_types, forces);
   }
 };
 

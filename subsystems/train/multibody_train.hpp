@@ -120,16 +120,7 @@ struct MultibodyTrainConfig {
             "the coupler pivots and damper ends must lie within the cars (less than car_spacing/2 behind the coupler plane)");
     v.check((scheme == MultibodyScheme::kCyclic) == (integrator.method == vehicle::CarIntegration::kZhai), "integrator.method",
             "scheme cyclic needs method zhai, scheme monolithic needs method bdf");
-    std::string unknown;
-    for (const std::string& f : formation) {
-      bool found = false;
-      for (const auto& t : car_types) found = found || t.name == f;
-      if (!found && unknown.empty()) unknown = f;
-    }
-    v.check(unknown.empty(), "formation", "car type '" + unknown + "' is not in car_types");
-    bool cars_exist = true;
-    for (const ForceProgramme& f : forces) cars_exist = cars_exist && f.car < static_cast<int>(formation.size());
-    v.check(cars_exist, "forces", "a force programme names a car beyond the formation (cars are 0 .. count-1 from the lead)");
+    checkFormation(v, formation, car_types, forces);
   }
 };
 
@@ -157,8 +148,6 @@ class MultibodyTrain final : public Component {
   const vehicle::Car& car(std::size_t i) const { return *cars_[i]; }
   const CarEndState& carEnd(std::size_t e) const { return ends_[e]; }
   std::size_t endCount() const { return ends_.size(); }
-  const MultibodyTrainConfig& config() const { return config_; }
-  int partitions() const { return config_.partitions; }
 
   void initialize(double t0) override;
   void beginSegment(double t) override;

@@ -83,11 +83,10 @@ class Car final : private FirstOrderSystem {
   // its accelerations there (finishStep). advanceTo is the two halves back to back.
   void predictStep(double t_new);
   void finishStep();
-  // The equations of motion of this car at (t, q, v, z) with its current inputs (rail motion,
-  // external loads) into a and zdot; the workspace holds the evaluation. Throws SolverError.
-  void evaluate(double t, const double* q, const double* v, const double* z, double* a, double* zdot) const { evaluateAt(t, q, v, z, a, zdot); }
+  // The equations of motion of this car at (t, q, v, z) with its current rail motion and the
+  // given external loads (one per body) into a and zdot; the workspace holds the evaluation.
+  // Throws SolverError.
   void evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, double* a, double* zdot) const;
-  const CarIntegratorSettings& settings() const { return settings_; }
   // Sets the state at time t (a train integrated as one system) and evaluates the car there
   // with its current inputs.
   void setState(double t, const double* q, const double* v, const double* z);

@@ -77,6 +77,47 @@ TEST(MultibodyTrain, BrakedCarsLoadTheCouplersWithTheForceBehindThem) {
   EXPECT_NEAR(mean[3], 6.0e4, 0.01 * 6.0e4);
 }
 
+// The car-end laws against the attachment geometry, by hand: two cars on straight track, the
+// rear carbody set back 11 mm, 20 mm to the left and yawed 2 mrad at t = 0 (no rates, damper
+// strokes 0). Coupler: the bar from the rear pivot (11.9 m ahead of the rear car's centre, moved
+// by the carbody's translation and yaw ψ·11.9 m sideways) to the front pivot, 1.2 m apart at
+// rest; law at the change of length, force along the bar. End dampers at y = ±1 m: Maxwell
+// springs k1 k2/(k1 + k2) on the relative x of their ends, 11 mm ∓ ψ·1 m. Windshield: −k ψ (no
+// rate, no friction). Action equals reaction (straight track: both frames parallel).
+TEST(MultibodyTrain, CarEndForcesFollowTheAttachmentGeometry) {
+  auto c = trainConfig("formation: [motor, trailer]\nspeed: 97.2222222222222\nstart: 100.0\nintegrator: {method: zhai, step: 2.5e-4}\n");
+  MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  const Index n = train.car(1).model().dofCount();
+  Vector q = Vector::Zero(n);
+  const double dx = -0.011, dy = 0.02, psi = 0.002;
+  q(0) = dx, q(1) = dy, q(5) = psi;  // the carbody is body 0
+  train.car(1).setInitialState(q, Vector::Zero(n));
+  train.initialize(0.0);
+  const CarEndState& e = train.carEnd(0);
+  const double half = 0.5 * c.car_spacing - c.attachment.coupler_pivot;  // 11.9 m
+  const double bx = 2.0 * c.attachment.coupler_pivot - dx, by = -(dy + psi * half);
+  const double len = std::hypot(bx, by);
+  const double force = c.connection.coupler.at(len - 2.0 * c.attachment.coupler_pivot, 0.0);
+  const auto& d = c.connection.damper;
+  const double ks = d.end_stiffness_1 * d.end_stiffness_2 / (d.end_stiffness_1 + d.end_stiffness_2);
+  const double y_d = c.attachment.damper_lateral;
+  const double dampers = -ks * (-dx + psi * y_d) - ks * (-dx - psi * y_d);
+  std::printf("coupler %.3f N (by hand %.3f), lateral %.3f N (%.3f), dampers %.3f N (%.3f), windshield %.4f N m (%.4f)\n", e.coupler_force,
+              force, e.coupler_lateral, force * by / len, e.damper_force, dampers, e.windshield_yaw, -c.connection.windshield.bending_stiffness * psi);
+  // 1e-9 relative: the same arithmetic in another order (round-off only).
+  EXPECT_NEAR(e.coupler_deflection, len - 2.0 * c.attachment.coupler_pivot, 1e-12);
+  EXPECT_NEAR(e.coupler_force, force, 1e-9 * std::abs(force));
+  EXPECT_NEAR(e.coupler_lateral, force * by / len, 1e-9 * std::abs(force));
+  EXPECT_NEAR(e.damper_force, dampers, 1e-9 * std::abs(dampers));
+  EXPECT_NEAR(e.longitudinal_force, force * bx / len + dampers, 1e-9 * std::abs(force + dampers));
+  EXPECT_NEAR(e.windshield_yaw, -c.connection.windshield.bending_stiffness * psi, 1e-9);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(e.front[k] + e.rear[k], 0.0, 1e-9 * std::abs(force + dampers));
+}
+
+// A 2000 m curve (no cant, 100 km/h, no irregularity): adjacent carbodies, each following its
+// own track frame, are turned against each other by the chord angle L/R, which the windshield
+// sees; the coupler bar stays straight to second order (end throws of both cars cancel), so its
+// force stays within the slack.
 TEST(MultibodyTrain, CarEndsFollowTheCurveGeometry) {
   auto c = trainConfig("formation: [motor, trailer, motor]\nspeed: 27.7777777777778\nstart: 700.0\nintegrator: {method: zhai, step: 2.5e-4}\n");
   line::AlignmentConfig a;
