@@ -1,6 +1,7 @@
 #pragma once
 // The whole case file: one struct per top-level section, each with its schema (core/schema.hpp).
 // The application is the composition root: it is the only place that knows every subsystem.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -60,7 +61,28 @@ struct SimulationConfig {
   }
 };
 
+// Deformed-shape snapshots for ParaView (core/field_output.hpp, io/xdmf_writer.hpp): every
+// `interval` within [start, end] the meshes of the components that draw themselves (catenary,
+// viaduct deck) are recorded; the run then writes fields.h5 + one XDMF file per mesh.
+struct FieldOutputConfig {
+  double start = 0.0;  // s
+  double end = 0.0;    // s
+  double interval = 0.01;
+  std::vector<std::string> meshes;  // empty = every mesh
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("start", start, {"s", "Time of the first snapshot"});
+    v.required("end", end, {"s", "Time of the last snapshot (inclusive)"});
+    v.optional("interval", interval, {"s", "Time between snapshots (a multiple of simulation.macro_step)"}, s::positive());
+    v.optional("meshes", meshes, {"-", "Meshes to record (catenary, deck); empty = every mesh the case has"});
+    v.check(end >= start, "end", "must be >= start");
+  }
+};
+
 struct OutputConfig {
+  std::optional<FieldOutputConfig> fields;
   double interval = 1e-3;   // s
   int block_rows = 1024;
   // Level 1 [chosen]: after the byte shuffle, deflate's fast level packs the series within 1 % of
@@ -74,6 +96,7 @@ struct OutputConfig {
     v.optional("interval", interval, {"s", "Time between output rows (a multiple of simulation.macro_step)"}, s::positive());
     v.optional("block_rows", block_rows, {"-", "Rows buffered per series before a block is written"}, s::between(16, 1 << 20));
     v.optional("compression", compression, {"-", "Deflate level of the result datasets after a byte shuffle (0 = none, 1 = fast, 9 = smallest)"}, s::between(0, 9));
+    v.optionalSection("fields", fields, {"", "Deformed-shape snapshots over a time window, written as XDMF + HDF5 for ParaView"});
   }
 };
 
@@ -390,6 +413,18 @@ struct CaseConfig {
       return n >= 1 && std::abs(n * b - a) <= 1e-9 * a;
     };
     v.check(multiple(output.interval, H), "output", "output.interval must be a multiple of simulation.macro_step");
+    v.check(!output.fields || multiple(output.fields->interval, H), "output", "output.fields.interval must be a multiple of simulation.macro_step");
+    if (output.fields) {
+      // The meshes this case can draw (the components that are field sources).
+      std::vector<std::string> have;
+      if (catenary) have.push_back("catenary");
+      if (bridge && !track) have.push_back("deck");
+      std::string list;
+      for (const auto& h : have) list += (list.empty() ? "" : ", ") + h;
+      v.check(!have.empty(), "output", "output.fields: this case has no mesh to draw (meshes exist for catenary and, without a track, bridge: deck)");
+      for (const auto& m : output.fields->meshes)
+        v.check(std::find(have.begin(), have.end(), m) != have.end(), "output", "output.fields.meshes: '" + m + "' is not a mesh of this case (it has: " + list + ")");
+    }
     v.check(multiple(checkpoint.segment, H), "checkpoint", "checkpoint.segment must be a multiple of simulation.macro_step");
     v.check(multiple(checkpoint.interval, checkpoint.segment), "checkpoint", "checkpoint.interval must be a multiple of checkpoint.segment");
     v.check(multiple(simulation.duration, H), "simulation", "simulation.duration must be a multiple of simulation.macro_step");
@@ -510,11 +545,22 @@ inline std::array<double, 2> evaluationWindow(const CaseConfig& cfg) {
 // Integer step counts derived from the (validated) times.
 struct StepPlan {
   std::int64_t total, output_every, segment_steps, checkpoint_every;
+  // Snapshots at steps k with field_first <= k <= field_last and (k - field_first) % field_every == 0;
+  // field_every = 0: none.
+  std::int64_t field_every = 0, field_first = 0, field_last = -1;
+  bool fieldStep(std::int64_t k) const { return field_every > 0 && k >= field_first && k <= field_last && (k - field_first) % field_every == 0; }
 };
 inline StepPlan stepPlan(const CaseConfig& c) {
   const double H = c.simulation.macro_step;
   auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / H)); };
-  return {steps(c.simulation.duration), steps(c.output.interval), steps(c.checkpoint.segment), steps(c.checkpoint.interval)};
+  StepPlan p{steps(c.simulation.duration), steps(c.output.interval), steps(c.checkpoint.segment), steps(c.checkpoint.interval)};
+  if (const auto& f = c.output.fields) {
+    p.field_every = steps(f->interval);
+    p.field_first = static_cast<std::int64_t>(std::ceil((f->start - c.simulation.start_time) / H - 1e-9));
+    if (p.field_first < 0) p.field_first = 0;
+    p.field_last = static_cast<std::int64_t>(std::floor((f->end - c.simulation.start_time) / H + 1e-9));
+  }
+  return p;
 }
 
 }  // namespace hstsim::app

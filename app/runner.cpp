@@ -24,6 +24,7 @@
 #include "hstsim/io/config_tree.hpp"
 #include "hstsim/io/config_visitors.hpp"
 #include "hstsim/io/results_file.hpp"
+#include "hstsim/io/xdmf_writer.hpp"
 
 namespace hstsim::app {
 
@@ -103,8 +104,10 @@ class Run {
     describeRun();
     describeInputs();
     sim_.declareOutputs(*results_);
+    declareFields();
     sim_.initialize();
     sim_.recordOutputs(*results_);  // row 0: the initial state
+    if (plan_.fieldStep(0)) sim_.recordFields(*results_);
     return loop();
   }
 
@@ -120,6 +123,7 @@ class Run {
       if (key.rfind(prefix, 0) == 0) rows[key.substr(prefix.size())] = value.at(0);
     results_ = io::ResultsFile::reopenForRestart(resultsPath(dir_), resultsOptions(), rows);
     sim_.declareOutputs(*results_);
+    declareFields();
     sim_.scheduler().initialize();
     sim_.scheduler().restore(archive);
     results_->setAttribute("restarted_from", checkpoint.string());
@@ -133,6 +137,32 @@ class Run {
     o.block_rows = cfg_.output.block_rows;
     o.compression = cfg_.output.compression;
     return o;
+  }
+
+  // Snapshots: the series of the meshes' displacements, and their reference points and cells
+  // as tables (kept as written on a restart).
+  void declareFields() {
+    for (const FieldMesh& m : sim_.declareFields(*results_)) {
+      const std::string g = "fields/" + m.name + "/";
+      results_->writeTable({g + "points", "m", m.description + ": reference position of every point (x chainage, y left, z up)", {"x", "y", "z"}},
+                           m.points, m.pointCount());
+      std::vector<double> cells(m.cells.begin(), m.cells.end());
+      std::vector<std::string> cols;
+      for (int i = 0; i < m.pointsPerCell(); ++i) cols.push_back("point_" + std::to_string(i));
+      results_->writeTable({g + "cells", "-", m.description + ": point indices (0-based, rows of fields/" + m.name + "/points) of every cell", cols},
+                           cells, m.cellCount());
+    }
+  }
+
+  // ParaView files from the snapshots recorded so far (also after a failure or an interruption,
+  // so the part that ran can be looked at). A failure here does not change the run's outcome.
+  void writeFieldFiles() {
+    if (!cfg_.output.fields) return;
+    try {
+      for (const auto& f : io::writeXdmf(resultsPath(dir_), dir_)) std::fprintf(stderr, "paraview: %s\n", f.c_str());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hstsim: warning: could not write the ParaView files: %s\n", e.what());
+    }
   }
 
   void describeRun() {
@@ -220,6 +250,7 @@ class Run {
         const auto t1 = clock::now();
         const std::int64_t k = sch.stepIndex();
         if (k % plan_.output_every == 0) sim_.recordOutputs(*results_);
+        if (plan_.fieldStep(k)) sim_.recordFields(*results_);
         if (k % plan_.checkpoint_every == 0 && k < plan_.total) checkpoint();
         output_s += std::chrono::duration<double>(clock::now() - t1).count();
         integrate_s += std::chrono::duration<double>(t1 - t0).count();
@@ -241,6 +272,7 @@ class Run {
       progress_.finish();
       results_->setAttribute("failed_at", sch.time());
       results_->close();
+      writeFieldFiles();
       std::fprintf(stderr, "\nhstsim: results up to the failure are in %s\n", resultsPath(dir_).c_str());
       if (!last_checkpoint_.empty()) std::fprintf(stderr, "hstsim: the last checkpoint is intact: %s\n", last_checkpoint_.c_str());
       throw;
@@ -275,6 +307,7 @@ class Run {
     results_->setAttribute("components", names);
     results_->flush();
     results_->close();
+    writeFieldFiles();
 
     std::fprintf(stderr, "\n");
     if (stop) {

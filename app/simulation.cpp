@@ -170,6 +170,54 @@ void Simulation::recordOutputs(OutputRecorder& out) {
   for (Component* c : scheduler_.components()) c->recordOutputs(out);
 }
 
+std::vector<FieldMesh> Simulation::declareFields(OutputRecorder& out) {
+  std::vector<FieldMesh> meshes;
+  fields_.clear();
+  if (!config_.output.fields) return meshes;
+  const auto& wanted = config_.output.fields->meshes;
+  for (const Component* c : scheduler_.components()) {
+    const auto* source = dynamic_cast<const FieldSource*>(c);
+    if (!source) continue;
+    std::vector<FieldMesh> own = source->fieldMeshes();
+    for (std::size_t i = 0; i < own.size(); ++i) {
+      if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), own[i].name) == wanted.end()) continue;
+      const std::size_t n = own[i].pointCount();
+      FieldSeries f{source, i, {}, std::vector<double>(3 * n), std::vector<double>(1 + 3 * std::min(n, kFieldBlockPoints))};
+      for (std::size_t b = 0; b * kFieldBlockPoints < n; ++b) {
+        const std::size_t first = b * kFieldBlockPoints, last = std::min(n, first + kFieldBlockPoints);
+        std::vector<std::string> columns{"t"};
+        for (std::size_t p = first; p < last; ++p)
+          for (const char* axis : {"_x", "_y", "_z"}) {
+            std::string name = std::to_string(p);  // (built by appending: GCC 12 warns falsely on "p" + to_string)
+            name.insert(name.begin(), 'p');
+            name += axis;
+            columns.push_back(std::move(name));
+          }
+        f.series.push_back(out.declare({"fields/" + own[i].name + "/displacement_" + std::to_string(b), "m",
+                                        own[i].description + ": time (first column), then the displacement of points " + std::to_string(first) + " to " +
+                                            std::to_string(last - 1) + " from their reference position (fields/" + own[i].name + "/points)",
+                                        columns}));
+      }
+      fields_.push_back(std::move(f));
+      meshes.push_back(std::move(own[i]));
+    }
+  }
+  return meshes;
+}
+
+void Simulation::recordFields(OutputRecorder& out) {
+  for (FieldSeries& f : fields_) {
+    f.source->fieldDisplacement(f.mesh, f.values);
+    f.row[0] = scheduler_.time();
+    const std::size_t n = f.values.size() / 3;
+    for (std::size_t b = 0; b < f.series.size(); ++b) {
+      const std::size_t first = b * kFieldBlockPoints, count = std::min(n - first, kFieldBlockPoints);
+      std::copy_n(f.values.begin() + static_cast<std::ptrdiff_t>(3 * first), 3 * count, f.row.begin() + 1);
+      out.record(f.series[b], std::span<const double>(f.row).first(1 + 3 * count));
+    }
+  }
+}
+
 IntegratorStatistics Simulation::statistics() const {
   IntegratorStatistics s;
   for (const Component* c : scheduler_.components()) s += c->statistics();

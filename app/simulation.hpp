@@ -10,6 +10,7 @@
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "coupling/track/track_assembly.hpp"
 #include "hstsim/core/cosim.hpp"
+#include "hstsim/core/field_output.hpp"
 #include "subsystems/bridge/viaduct.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
@@ -45,8 +46,25 @@ class Simulation {
   void declareOutputs(OutputRecorder& out);
   void recordOutputs(OutputRecorder& out);
   IntegratorStatistics statistics() const;
+  // Snapshots (output.fields): declares the series of every recorded mesh,
+  // fields/<mesh>/displacement_<b> (columns t, then x, y, z of the points of block b: points
+  // b·1000 … b·1000 + 999), and returns the meshes (the runner writes their
+  // reference points and cells as tables); recordFields appends one row per mesh.
+  std::vector<FieldMesh> declareFields(OutputRecorder& out);
+  void recordFields(OutputRecorder& out);
 
  private:
+  // One mesh's snapshot series: blocks of at most kFieldBlockPoints points each (an HDF5
+  // attribute — the column names — holds at most 64 KiB).
+  static constexpr std::size_t kFieldBlockPoints = 1000;
+  struct FieldSeries {
+    const FieldSource* source;
+    std::size_t mesh;
+    std::vector<int> series;         // one per block
+    std::vector<double> values;      // 3 per point (sized once)
+    std::vector<double> row;         // t, then one block's values (sized once)
+  };
+  std::vector<FieldSeries> fields_;
   CaseConfig config_;
   std::unique_ptr<moving_loads::MovingLoadTrain> train_;
   std::unique_ptr<bridge::Viaduct> bridge_;

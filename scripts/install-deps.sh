@@ -7,7 +7,7 @@ PKGS=(cmake ninja-build g++ make pkg-config
       libsundials-dev libsuitesparse-dev libhdf5-dev libyaml-cpp-dev
       libeigen3-dev libspectra-dev libgtest-dev libgmock-dev libcli11-dev
       nlohmann-json3-dev hdf5-tools python3
-      python3-h5py python3-numpy python3-pandas python3-matplotlib python3-yaml python3-pytest)
+      python3-h5py python3-numpy python3-pandas python3-matplotlib python3-yaml python3-pytest python3-meshio)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -151,7 +151,12 @@ class Run:
         cols = self.columns(name)
         if len(cols) != a.shape[1]:
             cols = [f"c{i}" for i in range(a.shape[1])]
-        t = self.time[: a.shape[0]]
+        if cols and cols[0] == "t":
+            # A series on its own instants (the snapshots fields/<mesh>/displacement_<b>): its
+            # first column is the time.
+            t, a, cols = a[:, 0], a[:, 1:], cols[1:]
+        else:
+            t = self.time[: a.shape[0]]
         df = pd.DataFrame(a, index=pd.Index(t, name="time"), columns=cols)
         m = self._meta[name]
         df.attrs.update(dataset=name, unit=m["unit"], description=m["description"],

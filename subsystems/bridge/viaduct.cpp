@@ -647,3 +647,42 @@ void Viaduct::loadState(const StateArchive& archive) {
 }
 
 }  // namespace hstsim::bridge
+
+namespace hstsim::bridge {
+
+namespace {
+// The snapshot points of span s: its element nodes, the end points 1 µm inside the span so that
+// each belongs to its own girder (two girders meet at a support).
+double fieldChainage(const ViaductModel& m, std::size_t s, int j, int elements) {
+  if (j == 0) return m.spanStart(s) + 1e-6;
+  if (j == elements) return m.spanEnd(s) - 1e-6;
+  return m.spanStart(s) + (m.spanEnd(s) - m.spanStart(s)) * j / elements;
+}
+}  // namespace
+
+std::vector<FieldMesh> Viaduct::fieldMeshes() const {
+  FieldMesh m;
+  m.name = "deck";
+  m.description = "Girder axis of every span (polyline through its element nodes), absolute motion";
+  m.cell_type = FieldMesh::CellType::kLine;
+  const int e = model_.config().elements_per_span;
+  for (std::size_t s = 0; s < model_.spanCount(); ++s) {
+    const int first = static_cast<int>(m.pointCount());
+    for (int j = 0; j <= e; ++j) m.points.insert(m.points.end(), {fieldChainage(model_, s, j, e), 0.0, 0.0});
+    for (int j = 0; j < e; ++j) m.cells.insert(m.cells.end(), {first + j, first + j + 1});
+  }
+  return {m};
+}
+
+void Viaduct::fieldDisplacement(std::size_t, std::span<double> out) const {
+  const int e = model_.config().elements_per_span;
+  const auto q = displacement();
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < model_.spanCount(); ++s)
+    for (int j = 0; j <= e; ++j) {
+      const DeckMotion d = model_.deckMotion(fieldChainage(model_, s, j, e), q, time());
+      for (int c = 0; c < 3; ++c) out[k++] = d.displacement(c);
+    }
+}
+
+}  // namespace hstsim::bridge

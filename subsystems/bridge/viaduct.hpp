@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
+#include "hstsim/core/field_output.hpp"
 #include "hstsim/core/frame_element.hpp"
 #include "hstsim/core/modal.hpp"
 #include "hstsim/core/structural_integrator.hpp"
@@ -214,7 +215,7 @@ class ViaductModel final : public SecondOrderSystem {
   std::vector<int> dof_kind_;  // node-local DOF index 0..5 of every global DOF
 };
 
-class Viaduct final : public Component {
+class Viaduct final : public Component, public FieldSource {
  public:
   Viaduct(std::string name, const ViaductConfig& config);
 
@@ -231,6 +232,10 @@ class Viaduct final : public Component {
   void saveState(StateArchive& archive) const override;
   void loadState(const StateArchive& archive) override;
   IntegratorStatistics statistics() const override { return integrator_->statistics(); }
+  // Snapshots (ParaView): each span's girder axis as a polyline through its element nodes, in
+  // absolute motion (the ground's included during an earthquake).
+  std::vector<FieldMesh> fieldMeshes() const override;
+  void fieldDisplacement(std::size_t mesh, std::span<double> out) const override;
 
   Eigen::Map<const Vector> displacement() const { return integrator_->displacement(); }
   Eigen::Map<const Vector> velocity() const { return integrator_->velocity(); }

@@ -79,3 +79,40 @@ void Catenary::loadState(const StateArchive& archive) {
 }
 
 }  // namespace hstsim::catenary
+
+namespace hstsim::catenary {
+
+std::vector<FieldMesh> Catenary::fieldMeshes() const {
+  FieldMesh m;
+  m.name = "catenary";
+  m.description = "Contact wire and messenger (polylines through the nodes) and droppers";
+  m.cell_type = FieldMesh::CellType::kLine;
+  const std::size_t n = model_.nodeCount();
+  for (int wire : {kContactWire, kMessenger})
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d p = model_.nodeReferencePosition(wire, i);
+      m.points.insert(m.points.end(), {p(0), p(1), p(2)});
+    }
+  for (int wire = 0; wire < 2; ++wire)
+    for (std::size_t i = 0; i + 1 < n; ++i) m.cells.insert(m.cells.end(), {static_cast<int>(wire * n + i), static_cast<int>(wire * n + i + 1)});
+  for (std::size_t d = 0; d < model_.dropperCount(); ++d) {
+    const int node = static_cast<int>(model_.dropperNode(d));
+    m.cells.insert(m.cells.end(), {node, static_cast<int>(n) + node});
+  }
+  return {m};
+}
+
+void Catenary::fieldDisplacement(std::size_t, std::span<double> out) const {
+  const std::size_t n = model_.nodeCount();
+  const auto q = displacement();
+  std::size_t k = 0;
+  for (int wire : {kContactWire, kMessenger})
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d p = model_.nodePosition(wire, i, q) - model_.nodeReferencePosition(wire, i);
+      out[k++] = p(0);
+      out[k++] = p(1);
+      out[k++] = p(2);
+    }
+}
+
+}  // namespace hstsim::catenary

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
+#include "hstsim/core/field_output.hpp"
 #include "subsystems/catenary/catenary_fe.hpp"
 
 namespace hstsim::catenary {
 
-class Catenary final : public Component {
+class Catenary final : public Component, public FieldSource {
  public:
   Catenary(std::string name, const CatenaryConfig& config);
 
@@ -37,6 +38,11 @@ class Catenary final : public Component {
   void saveState(StateArchive& archive) const override;
   void loadState(const StateArchive& archive) override;
   IntegratorStatistics statistics() const override { return integrator_->statistics(); }
+  // Snapshots (ParaView): the contact wire and the messenger as polylines through their nodes,
+  // the droppers as lines between them (a dropper hung from a stitch wire is drawn from the
+  // messenger node above it: the stitch wire itself is not drawn).
+  std::vector<FieldMesh> fieldMeshes() const override;
+  void fieldDisplacement(std::size_t mesh, std::span<double> out) const override;
 
   Eigen::Map<const Vector> displacement() const { return integrator_->displacement(); }
   Eigen::Map<const Vector> velocity() const { return integrator_->velocity(); }

@@ -113,6 +113,7 @@ class CatenaryFe final : public SecondOrderSystem {
   // --- Droppers --------------------------------------------------------------------------
   std::size_t dropperCount() const { return droppers_.size(); }
   double dropperChainage(std::size_t i) const { return droppers_[i].x; }
+  std::size_t dropperNode(std::size_t i) const { return droppers_[i].node; }  // its node on both wires
   // Total force (static part included), tension positive; 0 when slack.
   double dropperForce(std::size_t i, VectorCRef q) const;
   bool dropperSlack(std::size_t i, VectorCRef q) const;

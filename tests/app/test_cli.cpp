@@ -126,6 +126,48 @@ TEST(Cli, RestartAfterSigtermAndKill9IsBitwiseIdentical) {
   EXPECT_NE(n.err.find("not a run folder"), std::string::npos) << n.err;
 }
 
+// ParaView snapshots (output.fields) of the deck: every 50 ms from 0.1 to 0.5 s. The midspan
+// points of the snapshot carry the girder's midspan displacement series (the same state through
+// another path: the girder's interpolation at a node, exact there — 1e-12 m allows the Hermite
+// sums' round-off); the XDMF file lists one grid per snapshot; a run killed between
+// checkpoints and restarted gives the same snapshots bitwise (they are result series).
+TEST(Cli, FieldSnapshotsFollowTheSeriesAndRestartBitwise) {
+  const std::string fields = " --set output.fields.start=0.1 --set output.fields.end=0.5 --set output.fields.interval=0.05";
+  const fs::path ref = scratch("fields_ref"), killed = scratch("fields_kill");
+  ASSERT_EQ(runHstsim("run " + kShort + fields + " -q -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + kShort + fields + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=333").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+
+  const hstsim::io::ResultsReader r(ref / "results.h5");
+  const Eigen::MatrixXd snap = r.read("fields/deck/displacement_0");
+  const Eigen::MatrixXd points = r.read("fields/deck/points");
+  const Eigen::MatrixXd mid = r.read("bridge/midspan_displacement");
+  const Eigen::MatrixXd time = r.read("time");
+  ASSERT_EQ(snap.rows(), 9);                  // 0.1, 0.15, …, 0.5 s
+  ASSERT_EQ(points.rows(), 3 * 9);            // three spans of 8 elements: 9 points each
+  ASSERT_EQ(snap.cols(), 1 + 3 * points.rows());
+  for (Eigen::Index k = 0; k < snap.rows(); ++k) {
+    EXPECT_NEAR(snap(k, 0), 0.1 + 0.05 * static_cast<double>(k), 1e-12);
+    const auto row = static_cast<Eigen::Index>(std::llround(snap(k, 0) / 2e-3));  // output every 2 ms
+    ASSERT_NEAR(time(row, 0), snap(k, 0), 1e-12);
+    for (Eigen::Index s = 0; s < 3; ++s) {
+      const Eigen::Index p = 9 * s + 4;  // the midspan node of span s
+      EXPECT_NEAR(points(p, 0), 32.0 * static_cast<double>(s) + 16.0, 1e-9);
+      EXPECT_NEAR(snap(k, 1 + 3 * p + 2), mid(row, s), 1e-12) << "t " << snap(k, 0) << " span " << s;
+    }
+  }
+  // Loaded spans deflect: a snapshot that recorded nothing would pass the comparison above.
+  EXPECT_LT(snap.col(1 + 3 * 4 + 2).minCoeff(), -1e-4);
+  const std::string xdmf = slurp(ref / "fields_deck.xdmf");
+  std::size_t grids = 0;
+  for (std::size_t at = xdmf.find("<Time Value"); at != std::string::npos; at = xdmf.find("<Time Value", at + 1)) ++grids;
+  EXPECT_EQ(grids, 9u);
+  EXPECT_TRUE(fs::exists(ref / "fields.h5"));
+  EXPECT_NE(xdmf.find("fields.h5:/deck/step_8/points"), std::string::npos);
+}
+
 TEST(Cli, FixedStepSdirkRestartIsBitwiseIdentical) {
   const std::string sdirk = " --set bridge.integrator.method=sdirk";
   const fs::path ref = scratch("sdirk_ref"), killed = scratch("sdirk_kill");
