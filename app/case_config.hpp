@@ -63,7 +63,7 @@ struct SimulationConfig {
 
 // Deformed-shape snapshots for ParaView (core/field_output.hpp, io/xdmf_writer.hpp): every
 // `interval` within [start, end] the meshes of the components that draw themselves (catenary,
-// viaduct deck) are recorded; the run then writes fields.h5 + one XDMF file per mesh.
+// viaduct deck, the cars) are recorded; the run then writes fields.h5 + one XDMF file per mesh.
 struct FieldOutputConfig {
   double start = 0.0;  // s
   double end = 0.0;    // s
@@ -76,7 +76,7 @@ struct FieldOutputConfig {
     v.required("start", start, {"s", "Time of the first snapshot"});
     v.required("end", end, {"s", "Time of the last snapshot (inclusive)"});
     v.optional("interval", interval, {"s", "Time between snapshots (a multiple of simulation.macro_step)"}, s::positive());
-    v.optional("meshes", meshes, {"-", "Meshes to record (catenary, deck); empty = every mesh the case has"});
+    v.optional("meshes", meshes, {"-", "Meshes to record (catenary, deck, carbodies, wheelsets); empty = every mesh the case has"});
     v.check(end >= start, "end", "must be >= start");
   }
 };
@@ -419,9 +419,17 @@ struct CaseConfig {
       std::vector<std::string> have;
       if (catenary) have.push_back("catenary");
       if (bridge && !track) have.push_back("deck");
+      if (vehicle || multibody_train) {
+        auto drawn = [](const vehicle::CarTypeConfig& c) { return c.carbody_length > 0 && c.carbody_width > 0 && c.carbody_height > c.floor_height; };
+        bool boxes = vehicle && drawn(vehicle->car);
+        if (multibody_train)
+          for (const auto& t : multibody_train->car_types) boxes = boxes || drawn(t);
+        if (boxes) have.push_back("carbodies");
+        have.push_back("wheelsets");
+      }
       std::string list;
       for (const auto& h : have) list += (list.empty() ? "" : ", ") + h;
-      v.check(!have.empty(), "output", "output.fields: this case has no mesh to draw (meshes exist for catenary and, without a track, bridge: deck)");
+      v.check(!have.empty(), "output", "output.fields: this case has no mesh to draw (meshes exist for catenary, bridge without a track: deck, vehicle or multibody_train: wheelsets, and carbodies for car types with carbody_length, carbody_width and carbody_height)");
       for (const auto& m : output.fields->meshes)
         v.check(std::find(have.begin(), have.end(), m) != have.end(), "output", "output.fields.meshes: '" + m + "' is not a mesh of this case (it has: " + list + ")");
     }

@@ -104,8 +104,8 @@ class Run {
     describeRun();
     describeInputs();
     sim_.declareOutputs(*results_);
-    declareFields();
     sim_.initialize();
+    declareFields();  // after initialize: moving meshes (the cars) take their place at t0
     sim_.recordOutputs(*results_);  // row 0: the initial state
     if (plan_.fieldStep(0)) sim_.recordFields(*results_);
     return loop();
@@ -123,8 +123,8 @@ class Run {
       if (key.rfind(prefix, 0) == 0) rows[key.substr(prefix.size())] = value.at(0);
     results_ = io::ResultsFile::reopenForRestart(resultsPath(dir_), resultsOptions(), rows);
     sim_.declareOutputs(*results_);
-    declareFields();
     sim_.scheduler().initialize();
+    declareFields();
     sim_.scheduler().restore(archive);
     results_->setAttribute("restarted_from", checkpoint.string());
     std::fprintf(stderr, "hstsim: continuing from %s (t = %.6g s)\n", checkpoint.c_str(), sim_.scheduler().time());

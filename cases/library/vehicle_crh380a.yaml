@@ -24,6 +24,7 @@ semi_wheelbase: 1.25                  # m: wheelbase 2.50 m
 floor_height: 1.3                     # m [chosen]: floor level of an EMU car over the bogies
 carbody_length: 25.0                  # m [seen: car length, as in library/carbody_crh380a_modes.yaml]: the roof a pantograph may stand on
 carbody_width: 3.38                   # m [recall: outer width, as in the modal file]
+carbody_height: 3.7                   # m [seen: 3700 mm height, traction_power.md §1]: the roof, for drawing the carbody
 
 primary:
   # Coil spring per axlebox over the axle, y = 1.00 m (primary lateral span 2.00 m); acting at

@@ -41,6 +41,10 @@ CASES = {
                            ["simulation.duration=0.1", "running_evaluation.skip=0"]),
     "pantograph": ("cases/en50318_2002/300kmh.yaml",
                    ["simulation.duration=0.5", "current_collection.window=[5,35]"]),
+    # ParaView snapshots of the car (carbody box, wheelsets) every 50 ms.
+    "vehicle_fields": ("cases/vehicle_crh380a_350kmh.yaml",
+                       ["simulation.duration=0.3", "running_evaluation.skip=0.05", "output.fields.start=0",
+                        "output.fields.end=0.3", "output.fields.interval=0.05"]),
     # ParaView snapshots of the catenary every 50 ms over the whole run.
     "fields": ("cases/en50318_2002/300kmh.yaml",
                ["simulation.duration=0.3", "current_collection.window=[5,35]", "output.fields.start=0",

@@ -52,3 +52,45 @@ def test_xdmf_snapshots_open_in_meshio_and_equal_the_results(run_dirs):
             assert (z[k, node] - z[0, node]) == pytest.approx(rows[k][span], abs=1e-12), (times[k], span)
     # Every point lies on the line's developed axes: chainages within the catenary's extent.
     assert ref[:, 0].min() >= run.case["catenary"].get("start", 0.0) - 1e-9
+
+
+def _snapshots(f, mesh):
+    blocks = sorted(k for k in f[f"fields/{mesh}"].keys() if k.startswith("displacement_"))
+    d = np.hstack([f[f"fields/{mesh}/{b}"][:, 1:] for b in sorted(blocks, key=lambda b: int(b.split("_")[1]))])
+    return f[f"fields/{mesh}/displacement_0"][:, 0], f[f"fields/{mesh}/points"][...], d
+
+
+def test_car_snapshots_carry_the_bodies_motion(run_dirs):
+    """The carbody box and the wheelset axles move as the car's own body_displacement series
+    says: the box's edge along x turns by the carbody's yaw and pitch (ω × r), the axle's
+    midpoint moves by the wheelset's translation plus the car's travel along the line."""
+    d = run_dirs("vehicle_fields")
+    run = open_run(d)
+    q = run.series("vehicle/car_1/body_displacement")
+    s = run.series("vehicle/car_1/chainage").iloc[:, 0]
+    step = q.index[1] - q.index[0]
+    with h5py.File(d / "results.h5", "r") as f:
+        t, box_ref, box = _snapshots(f, "carbodies")
+        _, ws_ref, ws = _snapshots(f, "wheelsets")
+    assert len(box_ref) == 8 and len(ws_ref) == 8  # one box; four axles of two points
+    hx = box_ref[1, 0] - box_ref[0, 0]  # corners 0 and 1: the bottom edge along the car
+    assert hx == pytest.approx(25.0)  # carbody_length of the library car type
+    for k, tk in enumerate(t):
+        row = int(round(tk / step))
+        u = box[k].reshape(-1, 3)
+        # Small rotations: Δu of the edge = ω × (L, 0, 0) = (0, yaw·L, −pitch·L); 1e-12 m: the
+        # products' round-off at 25 m lever arms.
+        assert (u[1, 1] - u[0, 1]) == pytest.approx(q["carbody_yaw"].iloc[row] * hx, abs=1e-12)
+        assert (u[1, 2] - u[0, 2]) == pytest.approx(-q["carbody_pitch"].iloc[row] * hx, abs=1e-12)
+        w = ws[k].reshape(-1, 3)
+        for a in range(4):
+            mid = 0.5 * (w[2 * a] + w[2 * a + 1])
+            assert mid[1] == pytest.approx(q[f"wheelset_{a + 1}_y"].iloc[row], abs=1e-12)
+            assert mid[2] == pytest.approx(q[f"wheelset_{a + 1}_z"].iloc[row], abs=1e-12)
+            travel = s.iloc[row] - s.iloc[0]
+            assert mid[0] == pytest.approx(travel + q[f"wheelset_{a + 1}_x"].iloc[row], abs=1e-9)
+    # The car ran 0.3 s at 350 km/h: the last snapshot is 29.2 m further on.
+    assert box[-1, 0] == pytest.approx(97.2222 * 0.3, rel=1e-3)
+    with meshio.xdmf.TimeSeriesReader(str(d / "fields_carbodies.xdmf")) as r:
+        _, cells = r.read_points_cells()
+        assert [c.type for c in cells] == ["hexahedron"]

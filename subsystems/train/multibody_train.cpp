@@ -327,6 +327,7 @@ void MultibodyTrain::applyEndLoads(std::size_t i, double t, const CarEndState* f
 
 void MultibodyTrain::initialize(double t0) {
   t_ = t0;
+  t0_ = t0;
   has_previous_ = false;
   std::fill(stroke_.begin(), stroke_.end(), 0.0);
   for (auto& c : cars_) c->initialize(t0);

@@ -160,7 +160,7 @@ struct CarEndState {
   std::vector<double> modal_front, modal_rear;
 };
 
-class MultibodyTrain final : public Component, public StopSource {
+class MultibodyTrain final : public Component, public StopSource, public FieldSource {
  public:
   MultibodyTrain(std::string name, const MultibodyTrainConfig& config, const vehicle::WheelRailContactModel& contact,
                  const line::Alignment& alignment, const line::TrackIrregularity* irregularity);
@@ -185,6 +185,9 @@ class MultibodyTrain final : public Component, public StopSource {
   void loadState(const StateArchive& archive) override;
   IntegratorStatistics statistics() const override;
   // A derailment of any car ends the run (the earliest; vehicle/car_outputs.hpp).
+  // Snapshots (ParaView): the carbodies and wheelsets (vehicle/car_outputs.hpp).
+  std::vector<FieldMesh> fieldMeshes() const override { return vehicle::carFieldMeshes(cars_, t0_); }
+  void fieldDisplacement(std::size_t mesh, std::span<double> out) const override { vehicle::carFieldDisplacement(cars_, t0_, mesh, out); }
   std::optional<StopRequest> stopRequest() const override { return vehicle::derailmentStopRequest(cars_); }
 
  private:
@@ -206,6 +209,7 @@ class MultibodyTrain final : public Component, public StopSource {
   const line::Alignment& alignment_;
   std::vector<std::unique_ptr<vehicle::CarModel>> models_;  // one per car type (+ the held car's)
   std::vector<std::unique_ptr<vehicle::Car>> cars_;
+  double t0_ = 0;  // the run's start (initialize), the snapshots' reference
   vehicle::SeriesSpringDamper damper_;
   std::vector<double> damper_y_;  // lateral positions of the end dampers
   std::vector<CarEndState> ends_;

@@ -39,6 +39,9 @@ CarDescription describeCar(const CarTypeConfig& c, const std::string& key) {
   CarDescription d;
   d.name = c.name;
   d.floor_height = c.floor_height;
+  d.carbody_length = c.carbody_length;
+  d.carbody_width = c.carbody_width;
+  d.carbody_height = c.carbody_height;
   // Over the bogie centres and at mid-car (EN 12299's measuring positions; the first vertical
   // bending of a flexible carbody is largest at mid-car).
   d.floor_points = {c.bogie_semi_spacing, 0.0, -c.bogie_semi_spacing};

@@ -79,6 +79,7 @@ struct CarDescription {
   std::vector<CarBody> bodies;
   std::vector<PlacedElement> elements;
   double floor_height = 1.3;          // m, floor points over the bogie centres
+  double carbody_length = 0, carbody_width = 0, carbody_height = 0;  // m, the drawn box (0 = not given)
   std::vector<double> floor_points;   // m, x of the floor points relative to the car centre
   int carbody = 0;                    // index of the body whose frame is the car's reference frame
   // Flexible carbody (flexible_carbody.hpp): its modal coordinates follow the bodies' 6 DOF each

@@ -1,6 +1,7 @@
 #include "subsystems/vehicle/car_outputs.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <span>
 #include <string>
@@ -161,6 +162,95 @@ std::optional<StopRequest> derailmentStopRequest(const std::vector<std::unique_p
   r.numbers = {{"car_index", static_cast<double>(index + 1)}, {"wheelset_index", static_cast<double>(d.wheelset + 1)}, {"time_s", d.time},
                {"chainage_m", d.chainage}, {"value_m", d.value}, {"limit_m", d.limit}};
   return r;
+}
+
+namespace {
+constexpr double kContactHalfSpacing = 0.75;  // m, nominal lateral position of the wheels' contact points
+
+bool drawsCarbody(const CarDescription& d) { return d.carbody_length > 0 && d.carbody_width > 0 && d.carbody_height > d.floor_height; }
+bool anyCarbody(const std::vector<std::unique_ptr<Car>>& cars) {
+  for (const auto& c : cars)
+    if (drawsCarbody(c->model().description())) return true;
+  return false;
+}
+// The box corners relative to the carbody's CoG, in VTK's hexahedron order (bottom face, then top).
+std::array<Vec3, 8> boxCorners(const CarDescription& d) {
+  const CarBody& b = d.bodies[static_cast<std::size_t>(d.carbody)];
+  const double hx = 0.5 * d.carbody_length, hy = 0.5 * d.carbody_width;
+  const double z0 = d.floor_height - b.height, z1 = d.carbody_height - b.height;
+  return {{{-hx, -hy, z0}, {hx, -hy, z0}, {hx, hy, z0}, {-hx, hy, z0}, {-hx, -hy, z1}, {hx, -hy, z1}, {hx, hy, z1}, {-hx, hy, z1}}};
+}
+// Body i's point r (relative to its CoG, body axes) displaced by the body's translation and small
+// rotation, plus the car's travel since t0.
+void pointMotion(const Car& car, int body, const Vec3& r, double travel, double* out) {
+  const Vector& q = car.q();
+  const Index o = 6 * body;
+  const double ox = q(o + 3), oy = q(o + 4), oz = q(o + 5);  // roll, pitch, yaw
+  out[0] = travel + q(o) + (oy * r[2] - oz * r[1]);
+  out[1] = q(o + 1) + (oz * r[0] - ox * r[2]);
+  out[2] = q(o + 2) + (ox * r[1] - oy * r[0]);
+}
+}  // namespace
+
+std::vector<FieldMesh> carFieldMeshes(const std::vector<std::unique_ptr<Car>>& cars, double t0) {
+  std::vector<FieldMesh> meshes;
+  auto add = [](FieldMesh& m, double x, double y, double z) { m.points.insert(m.points.end(), {x, y, z}); };
+  if (anyCarbody(cars)) {
+    FieldMesh m;
+    m.name = "carbodies";
+    m.description = "Carbody boxes (carbody_length x carbody_width, floor to roof), rigid-body motion, travel since t0 included";
+    m.cell_type = FieldMesh::CellType::kHexahedron;
+    for (const auto& c : cars) {
+      const CarDescription& d = c->model().description();
+      if (!drawsCarbody(d)) continue;
+      const CarBody& b = d.bodies[static_cast<std::size_t>(d.carbody)];
+      const int first = static_cast<int>(m.pointCount());
+      for (const Vec3& r : boxCorners(d)) add(m, c->chainageAt(t0) + b.x0 + r[0], r[1], b.height + r[2]);
+      for (int k = 0; k < 8; ++k) m.cells.push_back(first + k);
+    }
+    meshes.push_back(std::move(m));
+  }
+  FieldMesh w;
+  w.name = "wheelsets";
+  w.description = "Axles between the wheels' nominal contact points (+-0.75 m) at the axle height, travel since t0 included";
+  w.cell_type = FieldMesh::CellType::kLine;
+  for (const auto& c : cars) {
+    const CarDescription& d = c->model().description();
+    for (int ws : c->model().wheelsets()) {
+      const CarBody& b = d.bodies[static_cast<std::size_t>(ws)];
+      const int first = static_cast<int>(w.pointCount());
+      add(w, c->chainageAt(t0) + b.x0, kContactHalfSpacing, b.height);
+      add(w, c->chainageAt(t0) + b.x0, -kContactHalfSpacing, b.height);
+      w.cells.insert(w.cells.end(), {first, first + 1});
+    }
+  }
+  meshes.push_back(std::move(w));
+  return meshes;
+}
+
+void carFieldDisplacement(const std::vector<std::unique_ptr<Car>>& cars, double t0, std::size_t mesh, std::span<double> out) {
+  const bool boxes = anyCarbody(cars);
+  std::size_t k = 0;
+  if (boxes && mesh == 0) {
+    for (const auto& c : cars) {
+      const CarDescription& d = c->model().description();
+      if (!drawsCarbody(d)) continue;
+      const double travel = c->chainageAt(c->time()) - c->chainageAt(t0);
+      for (const Vec3& r : boxCorners(d)) {
+        pointMotion(*c, d.carbody, r, travel, &out[k]);
+        k += 3;
+      }
+    }
+    return;
+  }
+  for (const auto& c : cars) {
+    const double travel = c->chainageAt(c->time()) - c->chainageAt(t0);
+    for (int ws : c->model().wheelsets())
+      for (double y : {kContactHalfSpacing, -kContactHalfSpacing}) {
+        pointMotion(*c, ws, {0.0, y, 0.0}, travel, &out[k]);
+        k += 3;
+      }
+  }
 }
 
 }  // namespace hstsim::vehicle

@@ -18,9 +18,11 @@
 // lateral range and the flange height, the two derailment criteria).
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
+#include "hstsim/core/field_output.hpp"
 #include "hstsim/core/stop_request.hpp"
 #include "subsystems/vehicle/car.hpp"
 
@@ -44,5 +46,15 @@ void recordCarSeries(OutputRecorder& out, const Car& car, const CarSeries& serie
 // kind (flange_climb / wheel_lift), car_index and wheelset_index (from 1), time_s, chainage_m
 // (the car centre's), value_m and limit_m (Derailment).
 std::optional<StopRequest> derailmentStopRequest(const std::vector<std::unique_ptr<Car>>& cars);
+
+// Snapshots (ParaView, core field_output.hpp) of a set of cars in the developed line's axes:
+// "carbodies", a box per car whose type gives carbody_length, carbody_width and carbody_height
+// (floor_height to the roof), and "wheelsets", each axle a line between its two wheels at the
+// axle's height (±0.75 m, the nominal contact points). The reference position is the cars' place
+// at time t0; the displacement carries their travel along the line since then plus each body's
+// motion (translation + small rotation ω × r about its CoG). The carbody of a flexible car is
+// drawn rigid (its frame's motion).
+std::vector<FieldMesh> carFieldMeshes(const std::vector<std::unique_ptr<Car>>& cars, double t0);
+void carFieldDisplacement(const std::vector<std::unique_ptr<Car>>& cars, double t0, std::size_t mesh, std::span<double> out);
 
 }  // namespace hstsim::vehicle

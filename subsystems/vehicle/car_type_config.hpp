@@ -77,6 +77,7 @@ struct CarTypeConfig {
   double floor_height = 1.3;         // m, above the rail top: the carbody floor points (over the bogie centres and at mid-car) for ride accelerations
   double carbody_length = 0.0;       // m, roof extent along the car (0 = not given)
   double carbody_width = 0.0;        // m, roof extent across the car (0 = not given)
+  double carbody_height = 0.0;       // m, roof above the rail top (0 = not given): drawing only (ParaView snapshots)
   std::vector<SuspensionElementConfig> primary;    // between a wheelset (lower) and its bogie frame (upper)
   std::vector<SuspensionElementConfig> secondary;  // between a bogie frame (lower) and the carbody (upper)
   std::optional<FlexibleCarbodyConfig> flexible_carbody;  // absent: rigid carbody
@@ -93,6 +94,7 @@ struct CarTypeConfig {
     v.optional("floor_height", floor_height, {"m", "Height of the carbody floor points (over the bogie centres and at mid-car) for the ride accelerations"}, s::positive());
     v.optional("carbody_length", carbody_length, {"m", "Length of the carbody (its roof), centred on the car centre: the range of a pantograph's mount; 0 = not given (no pantograph on this car type)"}, s::nonNegative());
     v.optional("carbody_width", carbody_width, {"m", "Width of the carbody (its roof), centred on the centre line: the range of a pantograph's mount; 0 = not given"}, s::nonNegative());
+    v.optional("carbody_height", carbody_height, {"m", "Height of the carbody's roof above the rail top, for drawing it (output.fields: a box from floor_height to it, carbody_length x carbody_width); 0 = not given"}, s::nonNegative());
     v.list("primary", primary, {"", "Primary suspension of the leading wheelset of the front bogie, left side (mirrored to all axleboxes)"}, 1, true);
     v.list("secondary", secondary, {"", "Secondary suspension of the front bogie, left side (mirrored to both bogies and sides)"}, 1, true);
     v.optionalSection("flexible_carbody", flexible_carbody,

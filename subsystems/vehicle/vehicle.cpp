@@ -24,6 +24,7 @@ Vehicle::Vehicle(std::string name, const VehicleConfig& config, const WheelRailC
 }
 
 void Vehicle::initialize(double t0) {
+  t0_ = t0;
   for (auto& c : cars_) c->initialize(t0);
 }
 

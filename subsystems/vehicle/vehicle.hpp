@@ -37,7 +37,7 @@ struct VehicleConfig {
   }
 };
 
-class Vehicle final : public Component, public StopSource {
+class Vehicle final : public Component, public StopSource, public FieldSource {
  public:
   Vehicle(std::string name, const VehicleConfig& config, const WheelRailContactModel& contact, const line::Alignment& alignment,
           const line::TrackIrregularity* irregularity);
@@ -57,11 +57,15 @@ class Vehicle final : public Component, public StopSource {
   void loadState(const StateArchive& archive) override;
   IntegratorStatistics statistics() const override;
   // A derailment of a car ends the run (car_outputs.hpp: derailmentStopRequest).
+  // Snapshots (ParaView): the carbodies and wheelsets (vehicle/car_outputs.hpp).
+  std::vector<FieldMesh> fieldMeshes() const override { return carFieldMeshes(cars_, t0_); }
+  void fieldDisplacement(std::size_t mesh, std::span<double> out) const override { carFieldDisplacement(cars_, t0_, mesh, out); }
   std::optional<StopRequest> stopRequest() const override { return derailmentStopRequest(cars_); }
 
  private:
   std::unique_ptr<CarModel> model_;
   std::vector<std::unique_ptr<Car>> cars_;
+  double t0_ = 0;  // the run's start (initialize), the snapshots' reference
   std::vector<CarSeries> series_;
   std::vector<double> row_;
 };
