@@ -72,7 +72,38 @@ class SteadyWind final : public WindField {
   double cos_, sin_;
 };
 
+class Gust;
+class TurbulentField;
+
+// The case's wind: the mean wind, plus the gust (along the mean wind, turning its direction if
+// the gust says so) and the turbulent fluctuation (gust.hpp, turbulent_field.hpp):
+//   speed(t, s, z) = U(z) + Δu(t, s)·f(z)/f(z_ref),   direction β_w + Δβ(t, s)   (horizontal)
+//   air = −speed·(cos β, sin β, 0) + u'·e_u + v'·e_v + w'·e_z,
+// with e_u = −(cos β_w, sin β_w) the mean wind's direction of motion and e_v = (sin β_w,
+// −cos β_w) = e_u turned by +90° (counter-clockwise seen from above). f(z) is the mean profile's shape (meanSpeedAt with speed 1): the gust scales with
+// height like the mean wind. The turbulence is synthesised in the constructor (start-up).
+class CaseWind final : public WindField {
+ public:
+  explicit CaseWind(const WindConfig& config);
+  ~CaseWind() override;
+  AirVelocity velocity(double t, double s, double z) const override;
+  AirVelocity mean(double s, double z) const override;
+  std::vector<std::pair<std::string, std::string>> describe() const override;
+
+  const Gust* gust() const { return gust_.get(); }
+  const TurbulentField* turbulence() const { return turbulence_.get(); }
+
+ private:
+  WindConfig config_;
+  MeanWindConfig shape_;  // the mean profile with speed 1
+  SteadyWind steady_;
+  double beta_, cos_, sin_;
+  std::unique_ptr<Gust> gust_;
+  std::unique_ptr<TurbulentField> turbulence_;
+};
+
 // The case's wind field: the mean wind, plus what the case adds to it (gusts, turbulence).
+// Validates the configuration (InputError naming the key under "wind").
 std::unique_ptr<WindField> makeWindField(const WindConfig& config);
 
 }  // namespace hstsim::wind
