@@ -5,8 +5,8 @@
 
 namespace hstsim::catenary {
 
-Catenary::Catenary(std::string name, const CatenaryConfig& config)
-    : Component(std::move(name)), model_(config), q_static_(model_.staticEquilibrium()),
+Catenary::Catenary(std::string name, const CatenaryConfig& config, const wind::WindField* wind)
+    : Component(std::move(name)), model_(config, wind), q_static_(model_.staticEquilibrium()),
       integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)) {
   for (std::size_t j = 0; j < model_.supportCount(); ++j)
     if (model_.supportHasSteadyArm(j)) arm_supports_.push_back(j);

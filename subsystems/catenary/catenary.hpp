@@ -17,7 +17,8 @@ namespace hstsim::catenary {
 
 class Catenary final : public Component {
  public:
-  Catenary(std::string name, const CatenaryConfig& config);
+  // `wind`: the case's wind field (outlives the component) or nullptr (CatenaryFe).
+  Catenary(std::string name, const CatenaryConfig& config, const wind::WindField* wind = nullptr);
 
   CatenaryFe& model() { return model_; }
   const CatenaryFe& model() const { return model_; }

@@ -181,13 +181,17 @@ struct DampingConfig {
 };
 
 // Wind on one wire, uniform along the line: q(t) = steady + amplitude·sin(2π·frequency·t),
-// per direction (N/m; lateral +y, vertical +z).
+// per direction (N/m; lateral +y, vertical +z). Added to it, when the case has a `wind:`
+// section (the case's one wind field): the quasi-steady drag ½ρ d C_D |W|W per length, W the
+// air velocity normal to the wire (y, z) sampled at the wire's nodes (chainage, height).
 struct WireWindConfig {
   double steady_lateral = 0.0, steady_vertical = 0.0;        // N/m
   double amplitude_lateral = 0.0, amplitude_vertical = 0.0;  // N/m
   double frequency = 0.0;                                    // Hz
   // A time history added to the above: piecewise linear, the end values held outside.
   std::vector<double> table_time, table_lateral, table_vertical;  // s, N/m, N/m
+  double diameter = 0.0;          // m, d (needed when the case has a wind field)
+  double drag_coefficient = 1.1;  // -, C_D [recall: 1.0–1.2 for a round wire at Re 1e3–1e4]
 
   bool hasTable() const { return !table_time.empty(); }
   // The table's value at t (lateral, vertical), N/m; no allocation.
@@ -203,6 +207,8 @@ struct WireWindConfig {
   template <class V>
   void visit(V& v) {
     namespace s = schema;
+    v.optional("diameter", diameter, {"m", "Wire diameter d for the drag of the case's wind field (needed when the case has wind:)"}, s::nonNegative());
+    v.optional("drag_coefficient", drag_coefficient, {"-", "Drag coefficient C_D of the wire in the case's wind field (1.0-1.2 for a round wire)"}, s::nonNegative());
     v.optional("steady_lateral", steady_lateral, {"N/m", "Steady lateral force per length (+y)"});
     v.optional("steady_vertical", steady_vertical, {"N/m", "Steady vertical force per length (+z)"});
     v.optional("amplitude_lateral", amplitude_lateral, {"N/m", "Amplitude of the harmonic lateral force per length"});
@@ -221,10 +227,19 @@ struct WireWindConfig {
 
 struct WindConfig {
   WireWindConfig contact_wire, messenger;
+  double air_density = 1.225;       // kg/m³, ρ (ISA sea level)
+  double rail_height = 0.0;         // m, rail level above the ground (the wind field's heights are above the ground)
+  bool aerodynamic_damping = true;  // quasi-steady damping from the wires' own velocity
   template <class V>
   void visit(V& v) {
+    namespace s = schema;
     v.section("contact_wire", contact_wire, {"", "Wind load on the contact wire"});
     v.section("messenger", messenger, {"", "Wind load on the messenger wire"});
+    v.optional("air_density", air_density, {"kg/m^3", "Air density for the drag of the case's wind field"}, s::positive());
+    v.optional("rail_height", rail_height, {"m", "Height of the rail level above the ground, where the case's wind field is sampled from (viaduct: deck height)"},
+               s::nonNegative());
+    v.optional("aerodynamic_damping", aerodynamic_damping,
+               {"-", "With the case's wind field: the quasi-steady aerodynamic damping of the wires, linearised at the mean wind (c = rho d C_D |U| laterally for a crosswind)"});
   }
 };
 
@@ -341,7 +356,7 @@ struct CatenaryConfig {
     v.section("damping", damping, {"", "Structural damping of the wires"});
     v.optional("gravity", gravity, {"-", "Gravity on (shape-finding and static equilibrium under dead load)"});
     v.optional("gravity_acceleration", gravity_acceleration, {"m/s^2", "Gravitational acceleration"}, s::positive());
-    v.section("wind", wind, {"", "Wind loads (uniform along the line)"});
+    v.section("wind", wind, {"", "Wind loads: per-wire force histories (uniform along the line), and the wires' drag in the case's wind field"});
     v.section("pole_motion", pole_motion, {"", "Prescribed pole-base motion (same at every pole)"});
     v.section("integrator", integrator, {"", "SUNDIALS settings (default: sdirk/esdirk3, 0.5 ms)"});
   }

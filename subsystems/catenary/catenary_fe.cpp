@@ -47,7 +47,7 @@ void addSpring(TripletAssembler& a, Index i, double k) { a.add(i, i, k); }
 
 }  // namespace
 
-CatenaryFe::CatenaryFe(const CatenaryConfig& config) : config_(config) {
+CatenaryFe::CatenaryFe(const CatenaryConfig& config, const wind::WindField* wind) : config_(config), wind_(wind) {
   validate(config_);
   spans_ = config_.effectiveSpans();
   buildMesh();
@@ -335,6 +335,36 @@ void CatenaryFe::assemble() {
     std::tie(alpha, beta) = rayleighCoefficients(c.damping.frequencies[0], c.damping.ratio, c.damping.frequencies[1], c.damping.ratio);
   }
   C_ = rayleighDamping(M_, K_, alpha, beta) + cs;
+  // Quasi-steady aerodynamic damping of the wires in the case's wind field (see the header).
+  C_aero_.resize(ndof_, ndof_);
+  if (wind_ && c.wind.aerodynamic_damping) {
+    TripletAssembler Ca(ndof_);
+    const WireWindConfig* ww[2] = {&c.wind.contact_wire, &c.wind.messenger};
+    for (int w = 0; w < 2; ++w) {
+      const double k = 0.5 * c.wind.air_density * ww[w]->diameter * ww[w]->drag_coefficient;
+      if (k == 0.0) continue;
+      for (std::size_t e = 0; e + 1 < nn; ++e) {
+        const double h = node_x_[e + 1] - node_x_[e], xm = 0.5 * (node_x_[e] + node_x_[e + 1]);
+        const wind::AirVelocity a = wind_->mean(xm, 0.5 * (windHeight(w, e) + windHeight(w, e + 1)));
+        const double W = std::hypot(a.y, a.z);
+        if (W == 0.0) continue;
+        const double cyy = k * (W + a.y * a.y / W), czz = k * (W + a.z * a.z / W), cyz = k * a.y * a.z / W;
+        const std::vector<Index> dy{dof(w, e, kUy), dof(w, e, kSy), dof(w, e + 1, kUy), dof(w, e + 1, kSy)};
+        const std::vector<Index> dz{dof(w, e, kUz), dof(w, e, kSz), dof(w, e + 1, kUz), dof(w, e + 1, kSz)};
+        const Mat4 n = bendingMass(1.0, h);  // ∫NᵀN dx
+        Ca.addBlock(dy, cyy * n);
+        Ca.addBlock(dz, czz * n);
+        if (cyz != 0.0)
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+              Ca.add(dy[i], dz[j], cyz * n(i, j));
+              Ca.add(dz[i], dy[j], cyz * n(i, j));
+            }
+      }
+    }
+    C_aero_ = Ca.build();
+    C_ += C_aero_;
+  }
   C_.makeCompressed();
 
   const auto& wd = c.wind;
@@ -342,6 +372,10 @@ void CatenaryFe::assemble() {
   for (const WireWindConfig* ww : {&wd.contact_wire, &wd.messenger})
     has_wind_ = has_wind_ || ww->steady_lateral != 0 || ww->steady_vertical != 0 || ww->amplitude_lateral != 0 ||
                 ww->amplitude_vertical != 0 || ww->hasTable();
+  if (wind_)
+    for (const WireWindConfig* ww : {&wd.contact_wire, &wd.messenger})
+      if (!(ww->diameter > 0.0))
+        throw InputError("catenary.wind.contact_wire.diameter, catenary.wind.messenger.diameter: the case has a wind field: both wires need a diameter > 0");
   has_pole_motion_ = false;
   for (double a : c.pole_motion.amplitude) has_pole_motion_ = has_pole_motion_ || a != 0.0;
 
@@ -415,6 +449,7 @@ void CatenaryFe::appliedLoad(double t, VectorCRef, VectorCRef, Vector& f) const 
       if (qz != 0) f += qz * wind_unit_[w][1];
     }
   }
+  if (wind_) addFieldDrag(t, false, f);
   bool any_pole = has_pole_motion_;
   for (const PoleState& p : poles_) any_pole = any_pole || p.external;
   if (any_pole) {
@@ -565,7 +600,48 @@ Vector CatenaryFe::staticEquilibrium(const Vector& extra_load) const {
     if (ww[w]->steady_lateral != 0) load += ww[w]->steady_lateral * wind_unit_[w][0];
     if (ww[w]->steady_vertical != 0) load += ww[w]->steady_vertical * wind_unit_[w][1];
   }
+  if (wind_) addFieldDrag(0.0, true, load);
   return solveStatic(load, q_shape_);
+}
+
+double CatenaryFe::windHeight(int wire, std::size_t node) const {
+  return config_.wind.rail_height + (wire == kContactWire ? config_.contact_wire_height : node_zm0_[node]);
+}
+
+void CatenaryFe::addFieldDrag(double t, bool mean, Vector& f) const {
+  if (!wind_) return;
+  const WireWindConfig* ww[2] = {&config_.wind.contact_wire, &config_.wind.messenger};
+  const std::size_t nn = node_x_.size();
+  for (int w = 0; w < 2; ++w) {
+    const double k = 0.5 * config_.wind.air_density * ww[w]->diameter * ww[w]->drag_coefficient;
+    if (k == 0.0) continue;
+    auto drag = [&](std::size_t n, double& qy, double& qz) {
+      const double z = windHeight(w, n);
+      const wind::AirVelocity a = mean ? wind_->mean(node_x_[n], z) : wind_->velocity(t, node_x_[n], z);
+      const double W = std::hypot(a.y, a.z);
+      qy = k * W * a.y;
+      qz = k * W * a.z;
+    };
+    double y1, z1, y2, z2;
+    drag(0, y1, z1);
+    for (std::size_t e = 0; e + 1 < nn; ++e) {
+      drag(e + 1, y2, z2);
+      // Consistent Hermite load of q linear over the element: h[(7q1+3q2)/20, h(3q1+2q2)/60,
+      // (3q1+7q2)/20, −h(2q1+3q2)/60].
+      const double h = node_x_[e + 1] - node_x_[e];
+      for (int plane = 0; plane < 2; ++plane) {
+        const double q1 = plane == 0 ? y1 : z1, q2 = plane == 0 ? y2 : z2;
+        if (q1 == 0.0 && q2 == 0.0) continue;
+        const int lw = plane == 0 ? kUy : kUz, ls = plane == 0 ? kSy : kSz;
+        const Index d[4] = {dof(w, e, lw), dof(w, e, ls), dof(w, e + 1, lw), dof(w, e + 1, ls)};
+        const double v[4] = {h * (7 * q1 + 3 * q2) / 20, h * h * (3 * q1 + 2 * q2) / 60, h * (3 * q1 + 7 * q2) / 20, -h * h * (2 * q1 + 3 * q2) / 60};
+        for (int i = 0; i < 4; ++i)
+          if (d[i] >= 0) f(d[i]) += v[i];
+      }
+      y1 = y2;
+      z1 = z2;
+    }
+  }
 }
 
 struct CatenaryFe::StaticSolver {

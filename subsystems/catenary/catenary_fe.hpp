@@ -35,6 +35,7 @@
 
 #include "hstsim/core/structural_integrator.hpp"
 #include "subsystems/catenary/catenary_config.hpp"
+#include "subsystems/wind/wind_field.hpp"
 
 namespace hstsim::catenary {
 
@@ -64,7 +65,18 @@ struct WireLoad {
 class CatenaryFe final : public SecondOrderSystem {
  public:
   // Validates the configuration (InputError naming the key) and runs the shape-finding.
-  explicit CatenaryFe(const CatenaryConfig& config);
+  // `wind`: the case's wind field (outlives the model), or nullptr. With a field, each wire
+  // (contact wire, messenger; not the stitch wire) carries the quasi-steady drag per length
+  //   q = ½ρ d C_D |W| W,  W = (air_y, air_z) at (t, node chainage, rail_height + the wire's
+  //   reference height), the wire's own velocity not subtracted here,
+  // as the consistent load of q linear between nodes, and (wind.aerodynamic_damping) the
+  // quasi-steady damping −∂q/∂ẏ linearised at the mean wind W̄ at the element's midpoint:
+  //   c_yy = ½ρdC_D(|W̄| + W̄_y²/|W̄|), c_zz = ½ρdC_D(|W̄| + W̄_z²/|W̄|), c_yz = ½ρdC_D W̄_yW̄_z/|W̄|
+  // (= ρ d C_D U laterally for a pure crosswind, aerodynamics.md §7), as a consistent damping
+  // matrix added to C. So the full quasi-steady load ½ρdC_D|W − u̇|(W − u̇) is kept to first
+  // order in u̇/|W̄| with the state-independent load the integrator requires
+  // (loadIndependentOfState). The static equilibrium includes the mean wind's drag.
+  explicit CatenaryFe(const CatenaryConfig& config, const wind::WindField* wind = nullptr);
 
   const SparseMatrix& mass() const override { return M_; }
   const SparseMatrix& damping() const override { return C_; }
@@ -157,6 +169,16 @@ class CatenaryFe final : public SecondOrderSystem {
   Vector staticEquilibrium() const;
   Vector staticEquilibrium(const Vector& extra_load) const;
 
+  // --- Wind field ------------------------------------------------------------------------
+  const wind::WindField* windField() const { return wind_; }
+  // Adds the wires' drag in the wind field at time t (mean: the field's mean) to f; no-op
+  // without a field. No allocation.
+  void addFieldDrag(double t, bool mean, Vector& f) const;
+  // Height above the ground where wire w's node is sampled (m).
+  double windHeight(int wire, std::size_t node) const;
+  // The aerodynamic damping matrix added to C (zero without a field or with it switched off).
+  const SparseMatrix& aerodynamicDamping() const { return C_aero_; }
+
  private:
   struct Dropper {
     double x;
@@ -211,6 +233,8 @@ class CatenaryFe final : public SecondOrderSystem {
   Vector f_gravity_, f_dead_, q_shape_;
   Vector wind_unit_[2][2];  // [wire][0 lateral, 1 vertical]: consistent load of 1 N/m
   bool has_wind_ = false, has_pole_motion_ = false;
+  const wind::WindField* wind_ = nullptr;
+  SparseMatrix C_aero_;
   std::vector<WireLoad> loads_;
   // The static solves' tangent K + Kt on a fixed pattern and its LDLᵀ with the AMD ordering of
   // that pattern, kept across solves (the start-up solves the equilibrium dozens of times:

@@ -14,6 +14,7 @@
 #include "hstsim/io/config_visitors.hpp"
 #include "support/memory_recorder.hpp"
 #include "subsystems/catenary/catenary.hpp"
+#include "subsystems/wind/gust.hpp"
 
 using namespace hstsim;
 using namespace hstsim::catenary;
@@ -200,6 +201,114 @@ TEST(CatenaryLoads, SteadyLateralWindOnATautWireGivesTheParabola) {
   const double y = m.contactWirePosition(5.0, q).y();
   EXPECT_NEAR(y, 2.0 * 100.0 / 8000.0, 1e-6 * 0.025);
   EXPECT_NEAR(m.contactWirePosition(5.0, q).z(), c.contact_wire_height, 1e-12);
+}
+
+// aerodynamics.md §7 / §11.11, driven by the case's wind field: d = 14 mm, U = 30 m/s from the
+// left, C_D = 1.1, ρ = 1.225 → q = ½ρU²dC_D = 8.489 N/m towards −y (the lee, right-hand side);
+// a taut string of 50 m at 30 kN deflects qL²/(8T) = 88.4 mm at mid-span. Exact to round-off
+// in the Hermite elements (as above); the messenger (same wire, same height here) likewise.
+TEST(CatenaryLoads, CrosswindFieldOnATautWireGivesTheParabola) {
+  CatenaryConfig c = tautWire(50.0, 30000.0, 1.35, 0.5);
+  c.wind.contact_wire.diameter = c.wind.messenger.diameter = 0.014;
+  wind::MeanWindConfig m;
+  m.speed = 30.0;
+  m.direction = 90.0;
+  const wind::SteadyWind field(m);
+  CatenaryFe fe(c, &field);
+  const double q = 0.5 * 1.225 * 900.0 * 0.014 * 1.1;
+  EXPECT_NEAR(q, 8.49, 5e-3);  // the sheet's figure, 3 digits
+  const Vector qs = fe.staticEquilibrium();
+  const double y = fe.contactWirePosition(25.0, qs).y();
+  EXPECT_NEAR(y, -q * 2500.0 / (8 * 30000.0), 1e-6 * 0.0884);
+  EXPECT_NEAR(-q * 2500.0 / (8 * 30000.0), -0.0884, 5e-4);
+  // The field's load adds to the per-wire keys (still validated and applied).
+  c.wind.contact_wire.steady_lateral = 2.0;
+  CatenaryFe both(c, &field);
+  EXPECT_NEAR(both.contactWirePosition(25.0, both.staticEquilibrium()).y(), (2.0 - q) * 2500.0 / (8 * 30000.0), 1e-6 * 0.0884);
+}
+
+// §7 / §11.11: the aerodynamic damping per length is c = ρUdC_D laterally (0.566 N·s/m² for the
+// example), ½ρUdC_D vertically, so for a uniform wind C_aero = (c/m)·M on the wire's lateral DOFs
+// and the string's modes get ζ = c/(2mω): 3.3 % at 1 Hz for 1.35 kg/m (the sheet's figures).
+TEST(CatenaryLoads, CrosswindFieldAddsTheQuasiSteadyAerodynamicDamping) {
+  CatenaryConfig c = tautWire(50.0, 30000.0, 1.35, 0.5);
+  c.wind.contact_wire.diameter = c.wind.messenger.diameter = 0.014;
+  wind::MeanWindConfig m;
+  m.speed = 30.0;
+  const wind::SteadyWind field(m);
+  const CatenaryFe fe(c, &field), bare(c);
+  const double cl = 1.225 * 30.0 * 0.014 * 1.1;
+  EXPECT_NEAR(cl, 0.566, 5e-4);
+  EXPECT_NEAR(cl / (2 * 1.35 * 2 * std::numbers::pi * 1.0), 0.033, 5e-4);
+  const SparseMatrix d = fe.damping() - bare.damping();
+  double worst = 0, scale = 0;
+  for (std::size_t n = 1; n + 1 < fe.nodeCount(); ++n)
+    for (std::size_t k = 1; k + 1 < fe.nodeCount(); ++k)
+      for (int p : {kUy, kSy})
+        for (int r : {kUy, kSy}) {
+          const Index i = fe.dof(kContactWire, n, p), j = fe.dof(kContactWire, k, r);
+          if (i < 0 || j < 0) continue;
+          worst = std::max(worst, std::abs(d.coeff(i, j) - cl / 1.35 * fe.mass().coeff(i, j)));
+          scale = std::max(scale, std::abs(d.coeff(i, j)));
+          const Index iz = fe.dof(kContactWire, n, p == kUy ? kUz : kSz), jz = fe.dof(kContactWire, k, r == kUy ? kUz : kSz);
+          worst = std::max(worst, std::abs(d.coeff(iz, jz) - 0.5 * cl / 1.35 * fe.mass().coeff(iz, jz)));
+        }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LE(worst, 1e-12 * scale);
+  // ζ of the first lateral string mode φ = sin(πx/L) (Rayleigh quotient): c/(2mω) to round-off.
+  Vector phi = Vector::Zero(fe.dofCount());
+  for (std::size_t n = 0; n < fe.nodeCount(); ++n) {
+    const double x = fe.nodeChainage(n) - fe.xMin(), k = std::numbers::pi / 50.0;
+    if (fe.dof(kContactWire, n, kUy) >= 0) phi(fe.dof(kContactWire, n, kUy)) = std::sin(k * x);
+    if (fe.dof(kContactWire, n, kSy) >= 0) phi(fe.dof(kContactWire, n, kSy)) = k * std::cos(k * x);
+  }
+  const double mm = phi.dot(fe.mass() * phi), kk = phi.dot(fe.stiffness() * phi), cc = phi.dot(d * phi);
+  const double w = std::sqrt(kk / mm);
+  EXPECT_NEAR(cc / (2 * w * mm), cl / (2 * 1.35 * w), 1e-12);
+  // Switched off: no damping added.
+  c.wind.aerodynamic_damping = false;
+  EXPECT_EQ((CatenaryFe(c, &field).damping() - bare.damping()).norm(), 0.0);
+}
+
+// The field is sampled at the wire nodes: a gust that varies along the line gives the
+// consistent load of the node values, whose lateral forces sum to the trapezoidal integral
+// Σ h(q₁ + q₂)/2 of q = −½ρdC_D·U(s)² over the wire (the translational DOFs carry it; at the
+// fixed ends the reactions take their shares, so compare on a wire with the ends' shares
+// added back from the node values).
+TEST(CatenaryLoads, GustFieldLoadIsTheConsistentLoadOfTheNodeValues) {
+  CatenaryConfig c = tautWire(50.0, 30000.0, 1.35, 0.5);
+  c.wind.contact_wire.diameter = 0.014;
+  c.wind.messenger.diameter = 0.01;
+  wind::WindConfig wc;
+  wc.mean.speed = 20.0;
+  wind::GustConfig g;
+  g.shape = wind::GustShape::kOneMinusCosine;
+  g.centre = 25.0;
+  g.length = 30.0;
+  g.amplitude = 10.0;
+  wc.gust = g;
+  const auto field = wind::makeWindField(wc);
+  const CatenaryFe fe(c, field.get());
+  Vector f = Vector::Zero(fe.dofCount());
+  fe.addFieldDrag(0.0, false, f);
+  for (int w : {kContactWire, kMessenger}) {
+    const double k = 0.5 * 1.225 * (w == kContactWire ? 0.014 : 0.01) * 1.1;
+    double sum = 0, integral = 0;
+    for (std::size_t n = 0; n < fe.nodeCount(); ++n) {
+      const Index i = fe.dof(w, n, kUy);
+      if (i >= 0) sum += f(i);
+      if (n + 1 < fe.nodeCount()) {
+        const double u1 = 20.0 + 10.0 * wind::oneMinusCosineShape((fe.nodeChainage(n) - 25.0) / 30.0 + 0.5);
+        const double u2 = 20.0 + 10.0 * wind::oneMinusCosineShape((fe.nodeChainage(n + 1) - 25.0) / 30.0 + 0.5);
+        const double h = fe.nodeChainage(n + 1) - fe.nodeChainage(n);
+        integral += -k * h * (u1 * u1 + u2 * u2) / 2;
+        // The fixed end nodes' shares (h(7q1+3q2)/20 at the first, h(3q1+7q2)/20 at the last).
+        if (n == 0) integral -= -k * h * (7 * u1 * u1 + 3 * u2 * u2) / 20;
+        if (n + 2 == fe.nodeCount()) integral -= -k * h * (3 * u1 * u1 + 7 * u2 * u2) / 20;
+      }
+    }
+    EXPECT_NEAR(sum, integral, 1e-12 * std::abs(integral)) << "wire " << w;
+  }
 }
 
 TEST(CatenaryLoads, PoleBaseMotionEntersThroughTheSupportSprings) {
