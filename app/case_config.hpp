@@ -26,6 +26,7 @@
 #include "subsystems/pantograph/pantograph_config.hpp"
 #include "subsystems/track/track_config.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
+#include "subsystems/wind/wind_config.hpp"
 
 namespace hstsim::app {
 
@@ -218,6 +219,7 @@ struct CaseConfig {
   std::optional<vehicle::VehicleConfig> vehicle;
   std::optional<train::MultibodyTrainConfig> multibody_train;
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
+  std::optional<wind::WindConfig> wind;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -242,6 +244,7 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
+    v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires)"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
@@ -383,6 +386,26 @@ struct CaseConfig {
         inside = inside && x_a - half >= first && x_a + half <= last && x_b - half >= first && x_b + half <= last;
       }
       v.check(inside, "pantographs", "every pantograph must stay under the catenary for the whole run (its chainage x0 + speed × t, t from start_time to start_time + duration, within the supports' chainages)");
+      if (wind) {
+        // The wires sample the case's wind field: they need a drag diameter; a spatial gust
+        // must fit on the line; the turbulent field's points must cover the wires (anchors
+        // included) and its period the run.
+        const double ext = catenary->anchoring.extension, w0 = first - ext, w1 = last + ext;
+        v.check(catenary->wind.contact_wire.diameter > 0 && catenary->wind.messenger.diameter > 0, "catenary",
+                "the case has wind: catenary.wind.contact_wire.diameter and catenary.wind.messenger.diameter must be > 0 (the wires' drag)");
+        const double extent = wind::gustExtent(*wind);
+        v.check(extent <= last - first, "wind",
+                "wind.gust is longer (" + std::to_string(extent) + " m; a chinese_hat: where it exceeds 1 % of its peak) than the line (the catenary's " +
+                    std::to_string(last - first) + " m)");
+        if (wind->turbulence) {
+          const auto& t = *wind->turbulence;
+          const double t1 = t.start + t.spacing * static_cast<double>(t.pointCount() - 1);
+          v.check(t.start <= w0 && t1 >= w1, "wind",
+                  "wind.turbulence must cover the catenary's wires: start <= " + std::to_string(w0) + " m and start + length >= " + std::to_string(w1) + " m");
+          v.check(t.duration >= simulation.start_time + simulation.duration, "wind",
+                  "wind.turbulence.duration must be at least the run's end time (start_time + duration): the series is periodic");
+        }
+      }
     }
     const double H = simulation.macro_step;
     auto multiple = [](double a, double b) {

@@ -102,6 +102,7 @@ class Run {
     results_ = io::ResultsFile::create(resultsPath(dir_), resultsOptions());
     describeRun();
     describeInputs();
+    describeWind();
     sim_.declareOutputs(*results_);
     sim_.initialize();
     sim_.recordOutputs(*results_);  // row 0: the initial state
@@ -185,6 +186,26 @@ class Run {
                           "One-sided PSD the irregularity was generated from (" + spectrum + ", x scale^2), per spatial frequency (1/m, first column)",
                           {"frequency", "vertical", "cross_level", "alignment", "gauge"}},
                          psd, kLines);
+  }
+
+  // The case's wind field as the run used it: its describe() pairs as attributes (model,
+  // parameters, the gust's constants with their provenance, the turbulence's seed); the
+  // turbulence seed is added to random_seeds.
+  void describeWind() {
+    const wind::WindField* w = sim_.windField();
+    if (!w) return;
+    for (const auto& [key, value] : w->describe()) results_->setAttribute(key, value);
+    if (cfg_.wind && cfg_.wind->turbulence) {
+      const std::string seed = "wind.turbulence.seed = " + std::to_string(cfg_.wind->turbulence->seed) +
+                               " (Shinozuka-Deodatis, random phases from a 64-bit Mersenne twister)";
+      const bool irregular = sim_.irregularity() && cfg_.line && cfg_.line->irregularity;
+      if (irregular) {
+        const line::IrregularityConfig& ic = *cfg_.line->irregularity;
+        results_->setAttribute("random_seeds", "line.irregularity.seed = " + std::to_string(ic.seed) + "; " + seed);
+      } else {
+        results_->setAttribute("random_seeds", seed);
+      }
+    }
   }
 
   void checkpoint() {

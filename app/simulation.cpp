@@ -51,6 +51,7 @@ Simulation::Simulation(const CaseConfig& config, int threads)
   // The run's thread count also bounds the components' own parallel regions (the trains'
   // partitions): `--threads 1` means one thread.
   omp_set_num_threads(threads);
+  if (config_.wind) wind_ = wind::makeWindField(*config_.wind);  // a turbulent field is synthesised here, once
   if (config_.vehicle || config_.multibody_train) {
     // The wheel-rail contact is evaluated inside the car's own integration (it is stiff, ~1 kHz):
     // the vehicle component gets the contact model from the coupling library, not a macro-step
@@ -107,7 +108,7 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     scheduler_.add(*axle_loads_);
   }
   if (config_.catenary) {
-    catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary);
+    catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get());
     std::vector<pantograph::Pantograph*> pans;
     // The working height: where the pantograph runs on average over the evaluation window,
     // pressing with its static force (the wire's uplift under it included).

@@ -17,6 +17,7 @@
 #include "subsystems/train/longitudinal_train_component.hpp"
 #include "subsystems/train/multibody_train.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
+#include "subsystems/wind/wind_field.hpp"
 
 namespace hstsim::app {
 
@@ -40,6 +41,8 @@ class Simulation {
   const coupling::PantographsOnCars* pantographBase() const { return pantograph_base_.get(); }
   // The track irregularity the cars run on (generated from line.irregularity), or nullptr.
   const line::TrackIrregularity* irregularity() const { return irregularity_.get(); }
+  // The case's wind field (from wind:), or nullptr.
+  const wind::WindField* windField() const { return wind_.get(); }
 
   // The time series (a "time" column first), then every component's outputs.
   void declareOutputs(OutputRecorder& out);
@@ -54,6 +57,7 @@ class Simulation {
   // The track window (rails, slabs + foundation) and its loads.
   std::unique_ptr<coupling::TrackAssembly> track_;
   std::vector<std::unique_ptr<pantograph::Pantograph>> pantographs_;
+  std::unique_ptr<wind::WindField> wind_;  // the case's wind, built once (before every subsystem that samples it)
   std::unique_ptr<catenary::Catenary> catenary_;
   std::unique_ptr<coupling::PantographCatenaryContact> contact_;
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs

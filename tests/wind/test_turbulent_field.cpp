@@ -4,6 +4,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <numbers>
 #include <vector>
@@ -83,6 +84,8 @@ TEST(TurbulentFieldValidation, WelchPsdMatchesTheTargetOverTheResolvedBand) {
         for (double e : est) v += (e - m) * (e - m) / (seeds - 1);
         const double stderr_rel = std::sqrt(v / seeds) / m;
         EXPECT_LT(stderr_rel, 0.033) << "band " << lo << "-" << hi << " Hz";
+        std::printf("welch %s comp %d band %.4f-%.4f Hz: ratio %.4f stderr %.4f\n", spectrum == TurbulenceSpectrum::kKaimal ? "kaimal" : "von_karman", comp, lo, hi,
+                    m / tgt, stderr_rel);
         EXPECT_NEAR(m / tgt, 1.0, 0.10) << "spectrum " << static_cast<int>(spectrum) << " component " << comp << " band " << lo << "-" << hi
                                         << " Hz (" << bins << " bins)";
       }
@@ -140,6 +143,7 @@ TEST(TurbulentFieldValidation, CoCoherenceMatchesDavenport) {
         ++lines;
       }
       ASSERT_GE(lines, 20);
+      std::printf("coherence sep %.0f m band %.2f-%.2f Hz: sample %.4f target %.4f\n", delta, flo, fhi, c.real() / std::sqrt(p1 * p2), tgt / sw);
       EXPECT_NEAR(c.real() / std::sqrt(p1 * p2), tgt / sw, 0.07) << "separation " << delta << " m, band from " << flo << " Hz";
     }
   }
@@ -182,6 +186,7 @@ TEST(TurbulentFieldValidation, FrozenFieldSampledAtTrainSpeedHasTheDopplerShifte
   for (std::size_t k = 1; k < kx.size(); ++k) {
     if (kx[k] * spacing > 0.06) break;
     ASSERT_NEAR(ft[k] / v, kx[k], 1e-12 * kx[k]);  // the same bins: f = v k
+    std::printf("frozen k %.5f 1/m: S_t v / S_x = %.4f\n", kx[k], st[k] * v / sx[k]);
     EXPECT_NEAR(st[k] * v / sx[k], 1.0, 0.10) << "k = " << kx[k] << " 1/m";
     ++checked;
   }
