@@ -395,13 +395,14 @@ struct CaseConfig {
                 "the case has wind: catenary.wind.contact_wire.diameter and catenary.wind.messenger.diameter must be > 0 (the wires' drag)");
         const double extent = wind::gustExtent(*wind);
         v.check(extent <= last - first, "wind",
-                "wind.gust is longer (" + std::to_string(extent) + " m; a chinese_hat: where it exceeds 1 % of its peak) than the line (the catenary's " +
-                    std::to_string(last - first) + " m)");
+                "wind.gust is longer (" + slab::detail::num(extent) + " m" +
+                    (wind->gust && wind->gust->shape == wind::GustShape::kChineseHat ? std::string(", where the chinese_hat exceeds 1 % of its peak") : std::string()) +
+                    ") than the line (the catenary's " + slab::detail::num(last - first) + " m)");
         if (wind->turbulence) {
           const auto& t = *wind->turbulence;
           const double t1 = t.start + t.spacing * static_cast<double>(t.pointCount() - 1);
           v.check(t.start <= w0 && t1 >= w1, "wind",
-                  "wind.turbulence must cover the catenary's wires: start <= " + std::to_string(w0) + " m and start + length >= " + std::to_string(w1) + " m");
+                  "wind.turbulence must cover the catenary's wires: start <= " + slab::detail::num(w0) + " m and start + length >= " + slab::detail::num(w1) + " m");
           v.check(t.duration >= simulation.start_time + simulation.duration, "wind",
                   "wind.turbulence.duration must be at least the run's end time (start_time + duration): the series is periodic");
         }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,12 @@
 #include "hstsim/core/schema.hpp"
 
 namespace hstsim::wind {
+
+inline std::string shortNumber(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
 
 enum class HeightProfile { kUniform, kPowerLaw, kLogLaw };
 
@@ -154,7 +161,7 @@ struct TurbulenceConfig {
     v.check(!heights.empty() && ascending, "heights", "needs at least one height, strictly ascending");
     v.check(length_scales.empty() || length_scales.size() == heights.size(), "length_scales", "needs one value per height or none");
     v.check(spacing <= 0.25 * minLengthScale(), "spacing",
-            "must be at most a quarter of the smallest length scale L_u (" + std::to_string(minLengthScale()) + " m), so the interpolation resolves the eddies");
+            "must be at most a quarter of the smallest length scale L_u (" + shortNumber(minLengthScale()) + " m), so the interpolation resolves the eddies");
     v.check(length >= 2 * spacing, "length", "must hold at least three points (2 x spacing)");
     v.check(duration >= 8 * time_step, "duration", "must hold at least 8 time steps");
     v.check(static_cast<double>(pointCount()) * static_cast<double>(heights.size()) <= 2000.0, "spacing",

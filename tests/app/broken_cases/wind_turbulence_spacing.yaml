@@ -1,0 +1,12 @@
+# expect: wind.turbulence.spacing: must be at most a quarter of the smallest length scale L_u
+case: {name: broken_wind}
+simulation: {duration: 0.1, macro_step: 5.0e-4}
+catenary:
+  include: ../../../cases/library/catenary_en50318_2002.yaml
+  span_count: 3
+  wind: {contact_wire: {diameter: 0.0132}, messenger: {diameter: 0.0105}}
+pantographs:
+  - {include: ../../../cases/library/pantograph_en50318_2002.yaml, name: p, speed: 80, x0: 65}
+wind:
+  mean: {speed: 20.0, direction: 90.0}
+  turbulence: {heights: [5.3], start: 0.0, length: 180.0, spacing: 10.0, duration: 1.0}
