@@ -43,7 +43,9 @@ TEST(Gust, EveryShapePeaksAtItsCentre) {
     const double peak = horizontalSpeed(*field, 0.0, 500.0, 4.0);
     EXPECT_NEAR(peak, 20.0 + g.peakIncrement(), 1e-12);
     for (double s = 300.0; s <= 700.0; s += 0.37)
-      if (std::abs(s - 500.0) > 1e-9) EXPECT_LT(horizontalSpeed(*field, 0.0, s, 4.0), peak) << static_cast<int>(shape) << " at " << s;
+      if (std::abs(s - 500.0) > 1e-9) {
+        EXPECT_LT(horizontalSpeed(*field, 0.0, s, 4.0), peak) << static_cast<int>(shape) << " at " << s;
+      }
   }
   // Chinese hat default: A·I_u·ū = 3.0·0.15·20 = 9 m/s (chosen constants).
   EXPECT_NEAR(Gust(*crosswindWith(GustShape::kChineseHat).gust, crosswindWith(GustShape::kChineseHat).mean).peakIncrement(), 9.0, 1e-12);
