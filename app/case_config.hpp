@@ -11,6 +11,7 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
+#include "coupling/aero_car/aero_loads_on_cars.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "coupling/wheel_rail/vehicle_contact.hpp"
@@ -26,6 +27,7 @@
 #include "subsystems/pantograph/pantograph_config.hpp"
 #include "subsystems/track/track_config.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
+#include "subsystems/wind/wind_config.hpp"
 
 namespace hstsim::app {
 
@@ -188,6 +190,7 @@ struct RunningEvaluation {
   double hunting_window = 1.0;      // s, ramp-down criterion window
   double hunting_amplitude = 1e-4;  // m, ramp-down criterion amplitude
   double hunting_settle = 5.0;      // s, ramp-down: the starting kick's decay, not counted
+  double crosswind_lowpass = 2.0;   // Hz, EN 14067-6 wheel unloading before the running-gear mean (parameter: the standard's filter unverified)
 
   template <class V>
   void visit(V& v) {
@@ -197,6 +200,7 @@ struct RunningEvaluation {
     v.optional("bogie_lowpass", bogie_lowpass, {"Hz", "Zero-phase low-pass of the bogie-frame lateral acceleration (stability check)"}, s::positive());
     v.optional("hunting_window", hunting_window, {"s", "Ramp-down (vehicle.deceleration > 0): window over which a wheelset's lateral amplitude is taken"}, s::positive());
     v.optional("hunting_amplitude", hunting_amplitude, {"m", "Ramp-down: the car hunts while some wheelset's amplitude (half peak-to-peak) over the window is at least this"}, s::positive());
+    v.optional("crosswind_lowpass", crosswind_lowpass, {"Hz", "Zero-phase low-pass of the wheel unloading before the EN 14067-6 crosswind criterion (mean over each bogie's windward wheels); 2 Hz chosen, the standard's filter is unverified"}, s::positive());
     v.optional("hunting_settle", hunting_settle, {"s", "Ramp-down: windows holding samples before this time hold the decay of the starting disturbance and are not counted as hunting (a kick that dies out is not a limit cycle); the car hunts at the start if a wheelset's amplitude in the first counted window is at least hunting_amplitude"}, s::nonNegative());
   }
 };
@@ -218,6 +222,8 @@ struct CaseConfig {
   std::optional<vehicle::VehicleConfig> vehicle;
   std::optional<train::MultibodyTrainConfig> multibody_train;
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
+  std::optional<wind::WindConfig> wind;
+  std::optional<coupling::AerodynamicsConfig> aerodynamics;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -242,6 +248,9 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
+    v.optionalSection("wind", wind, {"", "The air every subsystem feeling wind samples: mean wind speed, direction and height profile (subsystems/wind)"});
+    v.optionalSection("aerodynamics", aerodynamics,
+                      {"", "Quasi-steady aerodynamic loads on the cars from the wind (coefficient tables per car position, coupling/aero_car); needs wind and vehicle or multibody_train"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
@@ -372,6 +381,7 @@ struct CaseConfig {
     v.check(!catenary || couplings.pantograph_contact.friction == 0.0 || catenary->axial_dofs, "couplings",
             "couplings.pantograph_contact.friction > 0 needs catenary.axial_dofs: true (the friction acts along the wire)");
     checkPantographsOnCars(v);
+    checkAerodynamics(v);
     if (catenary) {
       double first = catenary->start, last = first;
       for (const auto& sp : catenary->effectiveSpans()) last += sp.length;
@@ -470,6 +480,25 @@ struct CaseConfig {
       pc.speed = speed;
       pc.x0 = x0;
     }
+  }
+
+  // Aerodynamic loads on the cars (issue 16): the cars and the wind must exist, the table of every
+  // car position the formation has must be given; pantographs on the cars are not combined yet
+  // (both couplings write the carbody's attached load).
+  template <class V>
+  void checkAerodynamics(V& v) {
+    if (!aerodynamics) return;
+    v.check(wind.has_value(), "aerodynamics", "the aerodynamic loads come from the wind: give a wind section");
+    v.check(vehicle.has_value() || multibody_train.has_value(), "aerodynamics", "the aerodynamic loads act on the cars: needs vehicle or multibody_train");
+    v.check(!track, "aerodynamics", "the aerodynamic loads act on cars on rigid track for now: leave the track section out");
+    const std::size_t n = vehicle ? 1 : multibody_train ? multibody_train->formation.size() : 0;
+    const auto& tb = aerodynamics->tables;
+    v.check(n == 0 || !tb.head.empty(), "aerodynamics.tables.head", "the lead car (or the car on its own) needs the head table");
+    v.check(n < 2 || !tb.tail.empty(), "aerodynamics.tables.tail", "a train's last car needs the tail table");
+    v.check(n < 3 || !tb.middle.empty(), "aerodynamics.tables.middle", "the cars between the lead and the last car need the middle table");
+    bool on_car = false;
+    for (const auto& p : pantographs) on_car = on_car || p.car >= 0;
+    v.check(!on_car, "aerodynamics", "pantographs on the cars (pantographs[].car) and aerodynamic loads on the cars are not combined yet (both write the carbody's attached load)");
   }
 
   // Multibody cars (vehicle or multibody_train): the distance from the last car's rear wheelset

@@ -19,6 +19,7 @@
 #include <sundials/sundials_version.h>
 #include <yaml-cpp/yaml.h>
 
+#include "app/cwc_command.hpp"
 #include "app/report.hpp"
 #include "app/runner.hpp"
 #include "app/stability_command.hpp"
@@ -196,6 +197,25 @@ int main(int argc, char** argv) {
   plot->add_option("--what", plot_what, "contact_force running_safety bridge track (default: all the run has)");
   plot->add_option("-o,--output", plot_out, "Folder for the PNGs (default RUN/figures)");
 
+  app::CwcOptions cwc_opts;
+  std::string cwc_method = "quasi-static";
+  bool cwc_no_plot = false;
+  auto* cwc = cli.add_subcommand("cwc", "EN 14067-6 characteristic wind curve of the case's cars: U_c per train speed and wind angle (bisection on the wind speed)");
+  cwc->add_option("case", cwc_opts.case_file, "Case file (cars, wind, aerodynamics)")->required();
+  cwc->add_option("--speeds", cwc_opts.speeds, "Train speeds, m/s (comma-separated)")->delimiter(',')->required();
+  cwc->add_option("--wind-angles", cwc_opts.angles, "Wind directions beta_w, deg in [0, 360) (90 = from the left; default 90)")->delimiter(',');
+  cwc->add_option("--method", cwc_method, "quasi-static (equilibrium under the mean wind), time-domain (full runs of the case's wind) or rigid (closed form)")
+      ->check(CLI::IsMember({"quasi-static", "time-domain", "rigid"}));
+  cwc->add_option("-j,--jobs", cwc_opts.jobs, "Points computed at once (processes; default: the cores)")->check(CLI::Range(1, 4096));
+  cwc->add_option("-o,--output", cwc_opts.output_dir, "Output folder (default results/<case>_cwc)");
+  cwc->add_option("--set", cwc_opts.overrides, "Override a case key: key.path=value (repeatable)");
+  cwc->add_option("--tolerance", cwc_opts.settings.tolerance, "Bisection tolerance on the wind speed, m/s (default 0.1)")->check(CLI::PositiveNumber);
+  cwc->add_option("--criterion", cwc_opts.settings.criterion, "Wheel-unloading criterion dQ/Q0 (default 0.9)")->check(CLI::PositiveNumber);
+  cwc->add_option("--ramp", cwc_opts.settings.ramp, "quasi-static: load fade-in, s (default 5)")->check(CLI::NonNegativeNumber);
+  cwc->add_option("--duration", cwc_opts.settings.duration, "quasi-static: run length, s (default 7)")->check(CLI::PositiveNumber);
+  cwc->add_option("--window", cwc_opts.settings.window, "quasi-static: averaging window at the end, s (default 1)")->check(CLI::PositiveNumber);
+  cwc->add_flag("--no-plot", cwc_no_plot, "Write no PNG");
+
   std::string schema_out;
   auto* schema = cli.add_subcommand("schema", "Print the case-file reference (Markdown)");
   (void)schema;
@@ -224,6 +244,15 @@ int main(int argc, char** argv) {
     }
     if (*restart) return app::restart(restart_dir, restart_threads, !quiet);
     if (*plot) return plotRun(plot_run, plot_what, plot_out);
+    if (*cwc) {
+      cwc_opts.settings.method = cwc_method == "time-domain" ? app::CwcMethod::kTimeDomain : cwc_method == "rigid" ? app::CwcMethod::kRigid : app::CwcMethod::kQuasiStatic;
+      if (cwc_opts.settings.window >= cwc_opts.settings.duration) throw InputError("cwc: --window must be shorter than --duration");
+      const int code = app::cwc(cwc_opts);
+      if (code != 0 || cwc_no_plot) return code;
+      const app::CaseConfig c = app::loadCase(cwc_opts.case_file, cwc_opts.overrides);
+      const std::string dir = cwc_opts.output_dir.empty() ? (std::filesystem::path("results") / (c.info.name + "_cwc")).string() : cwc_opts.output_dir.string();
+      return plotRun(dir, {}, "");
+    }
     if (*sweep) {
       sweep_opts.progress = !sweep_quiet;
       return app::sweep(sweep_opts);

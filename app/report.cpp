@@ -378,6 +378,28 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
         safety.consider(what, x, 0, names[static_cast<std::size_t>(k)]);
       }
     }
+    // EN 14067-6 crosswind criterion (aerodynamics.md §3) when the run had wind on the cars: per
+    // bogie the mean ΔQ/Q0 of its windward wheels after the crosswind low-pass, the max over the run.
+    if (std::find(series.begin(), series.end(), "aerodynamics/" + p + "yaw_angle") != series.end() && Q.cols() % 4 == 0) {
+      std::vector<std::vector<double>> unloading;
+      for (Eigen::Index w = 0; w < Q.cols(); ++w) {
+        const double q0 = per_wheel[static_cast<std::size_t>(w)]["static_load_N"].get<double>();
+        std::vector<double> x = column(Q, w);
+        for (double& v : x) v = vehicle::wheelUnloadingAt(v, q0);
+        unloading.push_back(fs > 2 * ev.crosswind_lowpass ? signal::lowpassZeroPhase(x, fs, ev.crosswind_lowpass) : x);
+      }
+      const vehicle::CrosswindUnloading cw = vehicle::crosswindUnloading(unloading, 2);
+      nlohmann::json gears = nlohmann::json::array();
+      for (std::size_t g = 0; g < cw.gear_max.size(); ++g) gears.push_back({{"bogie", g + 1}, {"windward_mean_unloading_max", cw.gear_max[g]}});
+      c["crosswind"] = {{"bogies", gears},
+                        {"windward_mean_unloading_max", cw.max},
+                        {"bogie", cw.gear + 1},
+                        {"time_s", t(first + static_cast<Eigen::Index>(cw.sample), 0)},
+                        {"limit", 0.9},
+                        {"lowpass_Hz", ev.crosswind_lowpass},
+                        {"ok", cw.max <= 0.9},
+                        {"source", "EN 14067-6 wheel-unloading criterion dQ/Q0 <= 0.9, mean over a bogie's windward wheels [recall, aerodynamics.md section 3]"}};
+    }
     c["running_safety"] = safety.report(axle_load, runningSafetyGeometry(r, p));
     c.update({{"speed_m_s", speed},
               {"wheels", per_wheel},
@@ -764,6 +786,13 @@ std::string formatReport(const nlohmann::json& j) {
                     sp.value("rear_lateral", 0.0), sp.value("rear_vertical", 0.0), nmvAt(c, "front"), nmvAt(c, "rear"));
       o << line;
       if (c.contains("stability_error")) o << "      " << c["stability_error"].get<std::string>() << "\n";
+      if (c.contains("crosswind")) {
+        const auto& cw = c["crosswind"];
+        std::snprintf(line, sizeof line, "      crosswind (EN 14067-6): bogie mean windward dQ/Q0 max %.3f (bogie %d, t = %.4g s, %.3g Hz low-pass) / limit 0.9%s\n",
+                      cw["windward_mean_unloading_max"].get<double>(), cw["bogie"].get<int>(), cw["time_s"].get<double>(), cw["lowpass_Hz"].get<double>(),
+                      cw["ok"].get<bool>() ? "" : "  EXCEEDED");
+        o << line;
+      }
       if (c.contains("running_safety") && c["running_safety"].contains("indices")) {
         const auto& rs = c["running_safety"];
         o << "      running safety (worst / limit, where, when; source in --json):\n";

@@ -353,6 +353,9 @@ CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overri
   io::readConfig(tree, c);
   // Data files named in the case are relative to the case file (like includes); the effective
   // case keeps them absolute, so a restart works from any folder.
+  if (c.aerodynamics)
+    for (std::string* f : {&c.aerodynamics->tables.head, &c.aerodynamics->tables.middle, &c.aerodynamics->tables.tail})
+      if (!f->empty() && fs::path(*f).is_relative()) *f = fs::absolute(file.parent_path() / *f).lexically_normal().string();
   if (c.earthquake && !c.earthquake->motion.file.empty() && fs::path(c.earthquake->motion.file).is_relative())
     c.earthquake->motion.file = fs::absolute(file.parent_path() / c.earthquake->motion.file).lexically_normal().string();
   if (c.wheel_rail)

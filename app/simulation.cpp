@@ -147,6 +147,42 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     }
     scheduler_.add(*contact_);
   }
+  if (config_.wind) wind_ = wind::makeWindField(*config_.wind);
+  if (config_.aerodynamics && (vehicle_ || multibody_train_)) {
+    // Quasi-steady aerodynamic loads on the carbodies (coupling/aero_car), exchanged before the
+    // cars advance; each car's table by its position in the formation.
+    const coupling::AerodynamicsConfig& ac = *config_.aerodynamics;
+    auto table = [&](const std::string& file, const char* position) -> const coupling::AeroCoefficientTable* {
+      for (const auto& t : aero_tables_)
+        if (t->file() == file) return t.get();
+      aero_tables_.push_back(std::make_unique<coupling::AeroCoefficientTable>(coupling::AeroCoefficientTable::read(file)));
+      const coupling::AeroCoefficientTable& t = *aero_tables_.back();
+      if (t.ground() != ac.ground)
+        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for ground '" + t.ground() + "', the case's aerodynamics.ground is '" + ac.ground +
+                         "' (each ground configuration has its own table)");
+      if (t.position() != position)
+        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for the " + t.position() + " car (its '# position:' line)");
+      return &t;
+    };
+    std::vector<vehicle::Car*> cars;
+    std::vector<const coupling::AeroCoefficientTable*> tables;
+    std::vector<double> lengths;
+    const Component* cars_component = vehicle_ ? static_cast<const Component*>(vehicle_.get()) : multibody_train_.get();
+    const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();
+    for (std::size_t i = 0; i < n; ++i) {
+      cars.push_back(vehicle_ ? &vehicle_->car(i) : &multibody_train_->car(i));
+      tables.push_back(i == 0 ? table(ac.tables.head, "head") : i + 1 == n ? table(ac.tables.tail, "tail") : table(ac.tables.middle, "middle"));
+      double length = 0;
+      if (config_.vehicle) length = config_.vehicle->car.carbody_length;
+      else
+        for (const auto& ct : config_.multibody_train->car_types)
+          if (ct.name == config_.multibody_train->formation[i]) length = ct.carbody_length;
+      lengths.push_back(length);
+    }
+    aero_loads_ = std::make_unique<coupling::AerodynamicLoadsOnCars>("aerodynamics", ac, *wind_, *cars_component, cars, tables, lengths,
+                                                                    config_.simulation.start_time);
+    scheduler_.add(*aero_loads_);
+  }
   if (config_.longitudinal_train) {
     // On its own: the train's car-end forces are internal to it (the cyclic-variable sweep).
     longitudinal_train_ = std::make_unique<train::LongitudinalTrain>("longitudinal_train", *config_.longitudinal_train);
@@ -162,12 +198,14 @@ void Simulation::initialize() {
 void Simulation::declareOutputs(OutputRecorder& out) {
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
+  if (aero_loads_) aero_loads_->declareOutputs(out);
 }
 
 void Simulation::recordOutputs(OutputRecorder& out) {
   const std::array<double, 1> t{scheduler_.time()};
   out.record(time_series_, t);
   for (Component* c : scheduler_.components()) c->recordOutputs(out);
+  if (aero_loads_) aero_loads_->recordOutputs(out);
 }
 
 IntegratorStatistics Simulation::statistics() const {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/case_config.hpp"
+#include "coupling/aero_car/aero_loads_on_cars.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
@@ -17,6 +18,7 @@
 #include "subsystems/train/longitudinal_train_component.hpp"
 #include "subsystems/train/multibody_train.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
+#include "subsystems/wind/wind_field.hpp"
 
 namespace hstsim::app {
 
@@ -38,6 +40,9 @@ class Simulation {
   const train::MultibodyTrain* multibodyTrain() const { return multibody_train_.get(); }
   const coupling::TrackAssembly* track() const { return track_.get(); }
   const coupling::PantographsOnCars* pantographBase() const { return pantograph_base_.get(); }
+  // The case's wind field (built once from the wind section), or nullptr.
+  const wind::WindField* wind() const { return wind_.get(); }
+  const coupling::AerodynamicLoadsOnCars* aerodynamicLoads() const { return aero_loads_.get(); }
   // The track irregularity the cars run on (generated from line.irregularity), or nullptr.
   const line::TrackIrregularity* irregularity() const { return irregularity_.get(); }
 
@@ -63,6 +68,9 @@ class Simulation {
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;
   std::unique_ptr<train::MultibodyTrain> multibody_train_;
+  std::unique_ptr<wind::WindField> wind_;
+  std::vector<std::unique_ptr<coupling::AeroCoefficientTable>> aero_tables_;  // head, middle, tail (as given)
+  std::unique_ptr<coupling::AerodynamicLoadsOnCars> aero_loads_;
   Scheduler scheduler_;
   int time_series_ = -1;
 };

@@ -369,3 +369,35 @@ def sweep_summary(sweep, outdir=None) -> list[Path]:
     fig.suptitle(f"sweep {sweep.name}: {len(t)} of {len(sweep.table)} variants completed")
     fig.tight_layout()
     return [_save(fig, outdir / "sweep_summary.png")]
+
+
+def is_cwc(folder) -> bool:
+    """A `hstsim cwc` output folder (it holds cwc.json)."""
+    return (Path(folder) / "cwc.json").is_file()
+
+
+def cwc(folder, outdir=None) -> list[Path]:
+    """The characteristic wind curve of `hstsim cwc`: U_c against the train speed, one line per
+    wind direction. Writes OUTDIR/cwc.png (default: the cwc folder itself)."""
+    import json
+
+    folder = Path(folder)
+    data = json.loads((folder / "cwc.json").read_text())
+    outdir = Path(outdir) if outdir is not None else folder
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    by_angle: dict[float, list] = {}
+    for p in data["points"]:
+        if p.get("characteristic_wind_speed_m_s") is not None:
+            by_angle.setdefault(p["wind_direction_deg"], []).append((p["speed_km_h"], p["characteristic_wind_speed_m_s"]))
+    if not by_angle:
+        raise ValueError(f"{folder}: no point of the curve has a characteristic wind speed")
+    for beta, pts in sorted(by_angle.items()):
+        pts.sort()
+        ax.plot([x for x, _ in pts], [y for _, y in pts], "o-", label=f"beta_w = {beta:g} deg")
+    ax.set_xlabel("train speed [km/h]")
+    ax.set_ylabel(f"characteristic wind speed U_c [m/s] at {data.get('wind_reference_height_m', 4):g} m")
+    ax.set_title(f"CWC {data['case']} ({data['method']}, dQ/Q0 = {data['criterion']:g})", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return [_save(fig, outdir / "cwc.png")]

@@ -10,7 +10,7 @@ from .run import open_run
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m hstsim.plot", description=__doc__)
-    ap.add_argument("run", help="run folder (or its results.h5), or a sweep's output folder")
+    ap.add_argument("run", help="run folder (or its results.h5), a sweep's output folder, or a `hstsim cwc` folder")
     ap.add_argument("--what", nargs="+", default=["all"],
                     help="contact_force running_safety bridge track (default: all the run has)")
     ap.add_argument("-o", "--output", default=None, help="folder for the PNGs (default RUN/figures)")
@@ -24,7 +24,9 @@ def main(argv=None) -> int:
     try:
         from .sweep import is_sweep, open_sweep
 
-        if is_sweep(a.run):  # a sweep's output folder: its summary figure
+        if figures.is_cwc(a.run):  # a `hstsim cwc` folder: the characteristic wind curve
+            paths = figures.cwc(a.run, a.output)
+        elif is_sweep(a.run):  # a sweep's output folder: its summary figure
             paths = figures.sweep_summary(open_sweep(a.run, binary=a.binary), a.output)
         else:
             run = open_run(a.run, binary=a.binary)

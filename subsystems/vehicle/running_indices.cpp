@@ -1,6 +1,7 @@
 #include "subsystems/vehicle/running_indices.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -250,6 +251,36 @@ double rampDownLimitExceededSpeed(std::span<const double> speed, const std::vect
     for (std::size_t i = settle; i < rms[k].size(); ++i)
       if (rms[k][i] > limits[k] && i + window - 1 < speed.size()) last = last < 0 ? speed[i + window - 1] : std::min(last, speed[i + window - 1]);
   return last;
+}
+
+std::vector<std::vector<double>> runningGearUnloading(const std::vector<std::vector<double>>& u, std::size_t per_gear) {
+  if (per_gear == 0 || u.size() % (2 * per_gear) != 0)
+    throw std::invalid_argument("runningGearUnloading: the wheels must form running gears of " + std::to_string(per_gear) + " wheelsets (2 wheels each)");
+  const std::size_t gears = u.size() / (2 * per_gear);
+  const std::size_t n = u.empty() ? 0 : u[0].size();
+  std::vector<std::vector<double>> out(gears, std::vector<double>(n, 0.0));
+  for (std::size_t g = 0; g < gears; ++g)
+    for (std::size_t i = 0; i < n; ++i) {
+      double left = 0, right = 0;
+      for (std::size_t w = g * per_gear; w < (g + 1) * per_gear; ++w) left += u[2 * w][i], right += u[2 * w + 1][i];
+      out[g][i] = std::max(left, right) / static_cast<double>(per_gear);
+    }
+  return out;
+}
+
+CrosswindUnloading crosswindUnloading(const std::vector<std::vector<double>>& u, std::size_t per_gear) {
+  const auto gears = runningGearUnloading(u, per_gear);
+  CrosswindUnloading c;
+  c.max = -std::numeric_limits<double>::infinity();
+  for (std::size_t g = 0; g < gears.size(); ++g) {
+    double m = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < gears[g].size(); ++i) {
+      if (gears[g][i] > m) m = gears[g][i];
+      if (gears[g][i] > c.max) c.max = gears[g][i], c.gear = g, c.sample = i;
+    }
+    c.gear_max.push_back(m);
+  }
+  return c;
 }
 
 }  // namespace hstsim::vehicle

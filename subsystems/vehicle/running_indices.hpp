@@ -132,4 +132,23 @@ bool rampDownHuntsAtStart(const std::vector<std::vector<double>>& y, std::size_t
 double rampDownLimitExceededSpeed(std::span<const double> speed, const std::vector<std::vector<double>>& rms, const std::vector<double>& limits,
                                   std::size_t window, std::size_t settle);
 
+// EN 14067-6 crosswind wheel-unloading criterion (shared/reference/aerodynamics.md §3): per
+// running gear (bogie) the mean of ΔQ/Q0 over its windward wheels (one per wheelset), the running
+// gear with the largest mean governs, the maximum over the record is taken. `unloading`: one series
+// of ΔQ/Q0 per wheel in the car's wheel order (wheelset 0 left, wheelset 0 right, wheelset 1 left,
+// …), already low-pass filtered (the cut-off is the caller's parameter); consecutive groups of
+// `wheelsets_per_gear` wheelsets form a running gear (2 for the two bogies of a standard car). The
+// windward side is taken per sample as the side with the larger mean unloading (the side the wind
+// unloads; no wind direction is needed, and for a steady crosswind it is the windward side
+// throughout). Returns per running gear its series of windward means.
+std::vector<std::vector<double>> runningGearUnloading(const std::vector<std::vector<double>>& unloading, std::size_t wheelsets_per_gear = 2);
+
+struct CrosswindUnloading {
+  std::vector<double> gear_max;  // per running gear: max over the record of its windward mean
+  double max = 0;                // the governing value
+  std::size_t gear = 0;          // its running gear (0 = front)
+  std::size_t sample = 0;        // the sample of the maximum
+};
+CrosswindUnloading crosswindUnloading(const std::vector<std::vector<double>>& unloading, std::size_t wheelsets_per_gear = 2);
+
 }  // namespace hstsim::vehicle

@@ -1,0 +1,310 @@
+// Aerodynamic loads on the cars (coupling/aero_car) and the characteristic wind curve
+// (app/cwc_command): shared/reference/aerodynamics.md §11.2–§11.5.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "app/cwc_command.hpp"
+#include "app/runner.hpp"
+#include "app/simulation.hpp"
+#include "coupling/aero_car/aero_coefficients.hpp"
+#include "coupling/aero_car/aero_loads_on_cars.hpp"
+#include "hstsim/core/error.hpp"
+#include "subsystems/vehicle/running_indices.hpp"
+
+namespace fs = std::filesystem;
+using namespace hstsim;
+
+namespace {
+
+const fs::path kCase = fs::path(HSTSIM_SOURCE_DIR) / "cases" / "crosswind" / "cwc_crh380a.yaml";
+constexpr double kPi = std::numbers::pi;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("hstsim_aero_car_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+// A table file in the library format, coefficients from f(psi_deg), psi 0..90 in `step` degrees.
+template <class F>
+fs::path writeTable(const std::string& name, double step, F f, const std::string& position = "head", double psi_max = 90.0) {
+  const fs::path p = scratch(name);
+  std::ofstream o(p);
+  o << "# position: " << position << "\n# ground: ballast\n# A0: 10\n# d0: 3\n# reference_point: track centre line, top of rail, car middle\n"
+    << "# convention: lee\n# source: test\npsi_deg, CFx, CFy, CFz, CMx, CMy, CMz\n";
+  o.precision(17);
+  for (double d = 0; d <= psi_max + 1e-9; d += step) {
+    const coupling::AeroCoefficients c = f(d);
+    o << d << ", " << c.cfx << ", " << c.cfy << ", " << c.cfz << ", " << c.cmx << ", " << c.cmy << ", " << c.cmz << "\n";
+  }
+  return p;
+}
+
+// CRH380A-like car of the case: 40 840 + 2·2280 + 4·1901.8 kg (aerodynamics.md §3).
+constexpr double kMass = 40840.0 + 2 * 2280.0 + 4 * 1901.8;
+constexpr double kRho = 1.225, kA0 = 10.0, kD0 = 3.0, kB0 = 0.75, kG = 9.81;
+// U_rel²·C_Mx,lee at ΔQ/Q0 = 0.9 for the rigid car (the sheet's 19 102 m²/s², unrounded).
+const double kCritical = 0.9 * kMass * kG * kB0 / (0.5 * kRho * kA0 * kD0);
+
+app::CaseConfig caseWithTable(const fs::path& table, std::vector<std::string> more = {}) {
+  more.push_back("aerodynamics.tables.head=" + table.string());
+  return app::loadCase(kCase, more);
+}
+
+}  // namespace
+
+TEST(AeroCoefficientTable, ReadsTheLibraryFormatAndInterpolatesLinearly) {
+  const auto t = coupling::AeroCoefficientTable::read((fs::path(HSTSIM_SOURCE_DIR) / "cases/library/aero/head_ballast.csv").string());
+  EXPECT_EQ(t.position(), "head");
+  EXPECT_EQ(t.ground(), "ballast");
+  EXPECT_DOUBLE_EQ(t.area(), 10.0);
+  EXPECT_DOUBLE_EQ(t.length(), 3.0);
+  EXPECT_NE(t.source().find("example, not measured"), std::string::npos);
+  // Linear between rows 30 and 31: the midpoint is the rows' mean (to the file's 6 decimals).
+  const auto a = t.at(30 * kPi / 180), b = t.at(31 * kPi / 180), m = t.at(30.5 * kPi / 180);
+  EXPECT_NEAR(m.cmx, 0.5 * (a.cmx + b.cmx), 1e-15);
+  EXPECT_NEAR(m.cfz, 0.5 * (a.cfz + b.cfz), 1e-15);
+  // The example's head table: C_Mx,lee = 2.5 sin ψ / sin 30° (6 decimals in the file).
+  EXPECT_NEAR(coupling::leeRailMomentCoefficient(a, kB0, kD0), 2.5, 2e-6);
+}
+
+TEST(AeroCoefficientTable, BadFilesAndYawOutsideTheTableAreInputErrorsWithFileLineColumn) {
+  const fs::path p = scratch("bad.csv");
+  {
+    std::ofstream o(p);
+    o << "# position: head\n# ground: ballast\n# A0: 10\n# d0: 3\n# reference_point: R\n# convention: lee\n# source: test\n"
+      << "psi_deg, CFx, CFy, CFz, CMx, CMy, CMz\n0, 0, 0, 0, 0, 0, 0\n10, 0, 1, x, 0, 0, 0\n";
+  }
+  try {
+    coupling::AeroCoefficientTable::read(p.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string() + ":10:"), std::string::npos) << e.what();
+  }
+  const fs::path q = writeTable("short.csv", 1.0, [](double) { return coupling::AeroCoefficients{}; }, "head", 10.0);
+  const auto t = coupling::AeroCoefficientTable::read(q.string());
+  try {
+    t.at(20 * kPi / 180);
+    FAIL();
+  } catch (const InputError& e) {
+    // The last data row (line 8 + 11 rows = 19) is where the table ends.
+    EXPECT_NE(std::string(e.what()).find(q.string() + ":19:1:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs psi 20"), std::string::npos) << e.what();
+  }
+}
+
+// §11.2: the lee-rail identity from a synthetic load with known F_z and M_x: the dimensional
+// M_x,lee = M_x + b0 F_z of the loads equals ½ρU²A0d0 C_Mx,lee, for wind from either side.
+TEST(AerodynamicLoads, LeeRailIdentityAndMirror) {
+  const coupling::AeroCoefficientTable t("synthetic", kA0, kD0, {0.0, 90.0}, {{0.1, 0.2, 0.3, 0.4, 0.5, 0.6}, {1.1, 2.7, 1.9, 3.3, -0.4, 0.8}});
+  for (double beta : {60.0, 90.0, 120.0}) {
+    wind::MeanWindConfig m;
+    m.speed = 30, m.direction = beta;
+    const wind::ApparentWind left = wind::apparentWind(83.33, wind::SteadyWind(m).mean(0, 4), 0.0);
+    m.direction = 360 - beta;
+    const wind::ApparentWind right = wind::apparentWind(83.33, wind::SteadyWind(m).mean(0, 4), 0.0);
+    const auto L = coupling::quasiSteadyLoad(t, left, kRho, kB0), R = coupling::quasiSteadyLoad(t, right, kRho, kB0);
+    ASSERT_TRUE(L.from_left);
+    ASSERT_FALSE(R.from_left);
+    const double qd = 0.5 * kRho * L.speed * L.speed * kA0 * kD0;
+    // Roll towards the lee side: +M_x for wind from the left (lee −y), −M_x from the right.
+    const double mlee_left = L.at_reference[3] + kB0 * L.at_reference[2];
+    const double mlee_right = -R.at_reference[3] + kB0 * R.at_reference[2];
+    // Round-off of a few products: 1e-12 relative.
+    EXPECT_NEAR(mlee_left, qd * L.lee_rail_coefficient, 1e-12 * qd * std::abs(L.lee_rail_coefficient));
+    EXPECT_NEAR(L.lee_rail_coefficient, L.c.cmx + 0.25 * L.c.cfz, 1e-15);
+    EXPECT_NEAR(mlee_right, mlee_left, 1e-12 * std::abs(mlee_left));
+    // Mirror: ψ, U_rel, F_x, F_z, M_y equal; F_y, M_x, M_z opposite; the side force towards the lee.
+    EXPECT_NEAR(R.yaw, L.yaw, 1e-14);
+    for (int k : {0, 2, 4}) EXPECT_NEAR(R.at_reference[k], L.at_reference[k], 1e-9 * std::abs(L.at_reference[k]));
+    for (int k : {1, 3, 5}) EXPECT_NEAR(R.at_reference[k], -L.at_reference[k], 1e-9 * std::abs(L.at_reference[k]));
+    EXPECT_LT(L.at_reference[1], 0.0);
+  }
+}
+
+// §11.3: (F, M_R) at R and (F, M_R + (r_R − r_G) × F) at G give identical accelerations: the car
+// model's accelerations under the transferred load equal those under the same load given as
+// point forces (F at R split into two halves at R ± 1 m along x, the couple M_R as pairs of
+// forces), each moved to G by its own r × f.
+TEST(AerodynamicLoads, TransferredLoadGivesTheSameCarbodyAccelerationsAsThePointForces) {
+  const app::CaseConfig cfg = app::loadCase(kCase, {});
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  const vehicle::Car& car = sim.vehicle()->car(0);
+  const auto& d = car.model().description();
+  const auto& b = d.bodies[static_cast<std::size_t>(d.carbody)];
+  const std::array<double, 6> at_r{1.3e4, -6.9e4, 3.2e4, 2.1e5, -1.4e4, -1.8e4};
+  const vehicle::Vec3 rg{b.x0, 0.0, b.height};  // G from the car centre at the rail top (q = 0)
+  const vehicle::Vec3 rr{0.0, 0.0, 0.0};
+  const std::array<double, 6> g = coupling::transferLoad(at_r, {rr[0] - rg[0], rr[1] - rg[1], rr[2] - rg[2]});
+  // The same as point forces.
+  std::array<double, 6> pts{};
+  auto add = [&](const vehicle::Vec3& p, const vehicle::Vec3& f) {
+    const vehicle::Vec3 r{p[0] - rg[0], p[1] - rg[1], p[2] - rg[2]};
+    for (int k = 0; k < 3; ++k) pts[static_cast<std::size_t>(k)] += f[static_cast<std::size_t>(k)];
+    pts[3] += r[1] * f[2] - r[2] * f[1];
+    pts[4] += r[2] * f[0] - r[0] * f[2];
+    pts[5] += r[0] * f[1] - r[1] * f[0];
+  };
+  add({1.0, 0, 0}, {0.5 * at_r[0], 0.5 * at_r[1], 0.5 * at_r[2]});
+  add({-1.0, 0, 0}, {0.5 * at_r[0], 0.5 * at_r[1], 0.5 * at_r[2]});
+  // Couples: M_x by ±F_z at y = ∓0.5 (M_x = y F_z − z F_y): forces (0,0,−M_x) at y=+0.5... as pairs.
+  add({0, 0.5, 0}, {0, 0, at_r[3]});
+  add({0, -0.5, 0}, {0, 0, -at_r[3]});
+  add({0.5, 0, 0}, {0, 0, -at_r[4]});
+  add({-0.5, 0, 0}, {0, 0, at_r[4]});
+  add({0.5, 0, 0}, {0, at_r[5], 0});
+  add({-0.5, 0, 0}, {0, -at_r[5], 0});
+  for (int k = 0; k < 6; ++k) ASSERT_NEAR(pts[static_cast<std::size_t>(k)], g[static_cast<std::size_t>(k)], 1e-9 * 2.1e5) << k;
+  const std::size_t nb = static_cast<std::size_t>(car.model().bodyCount());
+  std::vector<vehicle::BodyLoad> la(nb), lb(nb);
+  for (auto& l : la) l.fill(0.0);
+  for (auto& l : lb) l.fill(0.0);
+  la[static_cast<std::size_t>(d.carbody)] = g;
+  lb[static_cast<std::size_t>(d.carbody)] = pts;
+  const auto n = static_cast<std::size_t>(car.model().dofCount());
+  std::vector<double> aa(n), ab(n), za(static_cast<std::size_t>(car.model().internalCount()) + 1), zb(za.size());
+  car.evaluate(0.0, car.q().data(), car.v().data(), car.internal().data(), la.data(), nullptr, aa.data(), za.data());
+  car.evaluate(0.0, car.q().data(), car.v().data(), car.internal().data(), lb.data(), nullptr, ab.data(), zb.data());
+  const std::size_t c = 6 * static_cast<std::size_t>(d.carbody);
+  for (std::size_t k = c; k < c + 6; ++k) {
+    EXPECT_NEAR(aa[k], ab[k], 1e-12 * (std::abs(aa[k]) + 1e-3)) << k;
+    // The carbody's longitudinal DOF is held at the car's speed (vehicle README): a_x = 0.
+    if (k > c) EXPECT_GT(std::abs(aa[k]), 1e-4) << "the load must move the carbody in every other direction (" << k << ")";
+  }
+}
+
+// §11.4 (rigid): a rigid car on 2n vertical wheel springs at (x_i, ±b0) and lateral supports at
+// rail level, under gravity and the transferred aerodynamic load at G, solved as linear statics
+// (vertical, roll, pitch; independent of the lee-rail formula): the mean ΔQ/Q0 of its windward
+// wheels equals M_x,lee/(m g b0) (CwcEvaluator::rigid) to 1e-9 — the statics are linear and exact,
+// only round-off remains (~1e-15 relative). Wind from the left and from the right.
+TEST(AerodynamicLoads, RigidCarStaticsGiveTheLeeRailClosedForm) {
+  const fs::path table = writeTable("rigid.csv", 1.0, [](double d) {
+    const double s = std::sin(d * kPi / 180);
+    return coupling::AeroCoefficients{0.2 + 0.1 * s, 4.5 * s, 1.5 * std::pow(s / 0.5, 1.5), 5 * s - 0.375 * std::pow(s / 0.5, 1.5), 0.3 * s, 0.4 * s};
+  });
+  const app::CaseConfig cfg = caseWithTable(table);
+  const app::CwcEvaluator rigid(cfg, {app::CwcMethod::kRigid});
+  const auto t = coupling::AeroCoefficientTable::read(table.string());
+  const double h = 1.52, xg = 0.0;  // carbody CoG height; the rigid car's CoG is where the loads go
+  const double xs[4] = {8.75 + 1.25, 8.75 - 1.25, -8.75 + 1.25, -8.75 - 1.25};
+  for (double beta : {90.0, 270.0, 60.0}) {
+    wind::MeanWindConfig m;
+    m.speed = 25, m.direction = beta;
+    const wind::ApparentWind a = wind::apparentWind(97.22, wind::SteadyWind(m).mean(0, 4), 0.0);
+    const auto l = coupling::quasiSteadyLoad(t, a, kRho, kB0);
+    const auto g = coupling::transferLoad(l.at_reference, {-xg, 0.0, -h});
+    // Statics: Q_i = k (−w − y_i φ + x_i θ); Σ Q_i = m g − F_z; Σ y_i Q_i = −M_x; Σ x_i Q_i = M_y
+    // (moments about the rail-level origin of all applied loads: M_G + r_G × F).
+    const double Mx = g[3] + (0.0 * g[2] - h * g[1]), My = g[4] + (h * g[0] - xg * (g[2] - kMass * kG));
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d rhs(kMass * kG - g[2], -Mx, My);
+    const double k = 1e9;
+    std::vector<std::array<double, 2>> wheels;
+    for (double x : xs)
+      for (double y : {kB0, -kB0}) wheels.push_back({x, y});
+    for (const auto& [x, y] : wheels) {
+      const Eigen::Vector3d c(-k, -k * y, k * x);  // Q_i = c · (w, φ, θ)
+      A.row(0) += c;
+      A.row(1) += y * c;
+      A.row(2) += x * c;
+    }
+    const Eigen::Vector3d s = A.colPivHouseholderQr().solve(rhs);
+    const double q0 = kMass * kG / 8;
+    double mean = 0;
+    for (const auto& [x, y] : wheels) {
+      const double Q = -k * s(0) - k * y * s(1) + k * x * s(2);
+      const bool windward = l.from_left ? y > 0 : y < 0;
+      if (windward) mean += (q0 - Q) / q0 / 4;
+    }
+    const double oracle = rigid.rigid(97.22, beta, 25.0);
+    EXPECT_NEAR(mean, oracle, 1e-9 * oracle) << "beta " << beta;
+    EXPECT_GT(oracle, 0.3);
+  }
+}
+
+// §11.4 (suspended): the CRH380A-like car with its suspension, quasi-static under a constant mean
+// crosswind (25 m/s from the left at 350 km/h, the load ramped in over 5 s, settled): every
+// bogie's mean windward ΔQ/Q0 is at least the rigid car's M_x,lee/(m g b0) — the carbody rolls
+// and shifts leewards. A table with side force, lift and rolling moment only (no pitch or yaw
+// moment, which would move load between the bogies).
+TEST(AerodynamicLoads, SuspendedCarUnloadsAtLeastAsMuchAsTheRigidCar) {
+  const fs::path table = writeTable("suspended.csv", 1.0, [](double d) {
+    const double s = std::sin(d * kPi / 180);
+    return coupling::AeroCoefficients{0.0, 4.5 * s, 1.5 * std::pow(s / 0.5, 1.5), 5 * s - 0.375 * std::pow(s / 0.5, 1.5), 0.0, 0.0};
+  });
+  const app::CaseConfig cfg = caseWithTable(table);
+  app::CwcSettings s;
+  s.method = app::CwcMethod::kQuasiStatic;
+  const app::CwcEvaluator e(cfg, s);
+  const double rigid = e.rigid(97.2222222222222, 90.0, 25.0);
+  const double suspended = e(97.2222222222222, 90.0, 25.0);
+  EXPECT_GE(suspended, rigid);
+  // Settled: the two halves of the 1 s window agree within 1 % (measured 0.2 %).
+  EXPECT_LT(e.lastSettledChange(), 0.01);
+  // And not absurdly above it (the sheet: suspension lowers U_c by ~10–20 %; ΔQ ∝ U_rel²).
+  EXPECT_LT(suspended, 1.3 * rigid);
+  std::printf("rigid %.5f, suspended %.5f (+%.1f %%), settled change %.2e\n", rigid, suspended, 100 * (suspended / rigid - 1), e.lastSettledChange());
+}
+
+TEST(Cwc, BisectionFindsTheRootToTheToleranceAndChecksTheBracket) {
+  const auto f = [](double u) { return u * u / 1000.0; };
+  const app::CwcBisection b = app::characteristicWindSpeed(f, 0.9, 1.0, 100.0, 0.1);
+  EXPECT_LE(b.hi - b.lo, 0.1);
+  EXPECT_NEAR(b.wind_speed, std::sqrt(900.0), 0.05);
+  // A bracket too low is widened; a criterion never reached gives no value and says why.
+  EXPECT_NEAR(app::characteristicWindSpeed(f, 0.9, 1.0, 5.0, 0.1).wind_speed, 30.0, 0.05);
+  const app::CwcBisection none = app::characteristicWindSpeed([](double) { return 0.1; }, 0.9, 1.0, 2.0, 0.1);
+  EXPECT_TRUE(std::isnan(none.wind_speed));
+  EXPECT_FALSE(none.note.empty());
+}
+
+// §11.5: the rigid-car CWC against the closed forms. Constant C: U_rel,c² = a/C, U_c = √(U_rel,c² − v²)
+// at β_w = 90°. Sine law C = C30 sin ψ / sin 30°: U_c² = [−v² + √(v⁴ + 4 a'²)]/2, a' = a/(2 C30),
+// and the sheet's table (C30 = 2.5): 50.765, 45.896, 41.114, 36.756 m/s at 200–350 km/h. The
+// bisection stops at a bracket ≤ 0.1 m/s around the root, its midpoint within 0.05 m/s; the table's
+// ψ step (0.25°) puts the linear interpolation of sin ψ within 3e-6 relative (≈ 1e-4 m/s).
+TEST(Cwc, RigidCarCurveReproducesTheClosedFormsAndDecreasesWithSpeed) {
+  const fs::path constant = writeTable("constant.csv", 0.25, [](double) { return coupling::AeroCoefficients{0, 0, 0, 2.0, 0, 0}; });
+  const fs::path sine = writeTable("sine.csv", 0.25, [](double d) { return coupling::AeroCoefficients{0, 0, 0, 2.5 * std::sin(d * kPi / 180) / 0.5, 0, 0}; });
+  const app::CwcEvaluator ec(caseWithTable(constant), {app::CwcMethod::kRigid});
+  const app::CwcEvaluator es(caseWithTable(sine), {app::CwcMethod::kRigid});
+  const double sheet[4] = {50.765, 45.896, 41.114, 36.756};
+  double previous = 1e9;
+  for (int i = 0; i < 4; ++i) {
+    const double v = (200.0 + 50.0 * i) / 3.6;
+    const double urel2 = kCritical / 2.0;
+    if (urel2 > v * v) {
+      const app::CwcBisection b = ec.point(v, 90.0);
+      EXPECT_NEAR(b.wind_speed, std::sqrt(urel2 - v * v), 0.05) << v;
+    }
+    const double ap = kCritical / (2 * 2.5);
+    const double exact = std::sqrt((-v * v + std::sqrt(std::pow(v, 4) + 4 * ap * ap)) / 2);
+    const app::CwcBisection b = es.point(v, 90.0);
+    EXPECT_NEAR(b.wind_speed, exact, 0.05) << v;
+    EXPECT_NEAR(b.wind_speed, sheet[i], 0.05 + 0.001) << v;
+    EXPECT_LT(b.wind_speed, previous);
+    previous = b.wind_speed;
+  }
+}
+
+TEST(Cwc, CrosswindCriterionIsTheWindwardMeanPerBogie) {
+  // Two bogies of two wheelsets; left wheels unloaded (wind from the left).
+  std::vector<std::vector<double>> u = {{0.5, 0.6}, {-0.5, -0.6}, {0.7, 0.8}, {-0.7, -0.8}, {0.1, 0.2}, {-0.1, -0.2}, {0.3, 0.9}, {-0.3, -0.9}};
+  const auto c = vehicle::crosswindUnloading(u);
+  ASSERT_EQ(c.gear_max.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.gear_max[0], 0.7);
+  EXPECT_DOUBLE_EQ(c.gear_max[1], 0.55);
+  EXPECT_EQ(c.gear, 0u);
+  EXPECT_EQ(c.sample, 1u);
+  // Mirrored (wind from the right): the same values.
+  for (std::size_t w = 0; w < u.size(); w += 2) std::swap(u[w], u[w + 1]);
+  EXPECT_DOUBLE_EQ(vehicle::crosswindUnloading(u).max, 0.7);
+}
