@@ -1,8 +1,8 @@
 # 8-car CRH380A-like EMU (multibody cars, cases/train/crh380a_8car_350kmh.yaml's train) at
 # 350 km/h on straight rigid track with TB/T 3352 irregularities under a mean crosswind of 20 m/s
 # from the left at 4 m (ψ = 11.6° on every car), standard (ballast) ground; head, middle and tail
-# cars with their own EXAMPLE coefficient tables (cases/library/aero: not measured). The loads fade
-# in over the first second. `hstsim report` gives each car's EN 14067-6 criterion (the mean ΔQ/Q0
+# cars with their own EXAMPLE coefficient tables (cases/library/aero: not measured). The loads fade in
+# over the first 4 s (with a 1 s ramp the head car reached 0.77, with 4 s 0.51: the ramp excited the carbody). `hstsim report` gives each car's EN 14067-6 criterion (the mean ΔQ/Q0
 # of each bogie's windward wheels, 2 Hz low-pass).
 # NOTE: EN 14067-6 §5.5 runs the train through the "Chinese hat" gust; the wind field's gust
 # section is being added in subsystems/wind (issue 16) — add it to `wind:` here once it exists.
@@ -11,7 +11,7 @@ case:
   description: 8-car CRH380A-like EMU at 350 km/h under a mean crosswind (example coefficient tables)
 
 simulation:
-  duration: 3.0
+  duration: 7.0          # s: the loads fade in over 4 s (slow against the ≈ 0.6 Hz carbody lateral-roll mode), then 3 s under the full mean wind
   macro_step: 1.0e-3
 
 output:
@@ -31,7 +31,7 @@ line:
     wavelength_max: 120.0
     spacing: 0.25
     start: 0.0
-    length: 700.0
+    length: 900.0
 
 multibody_train:
   include: ../library/train_crh380a_multibody.yaml
@@ -62,7 +62,7 @@ aerodynamics:
     middle: ../library/aero/middle_ballast.csv
     tail: ../library/aero/tail_ballast.csv
   ground: ballast
-  ramp: 1.0
+  ramp: 4.0
 
 running_evaluation:
   skip: 0.5

@@ -173,6 +173,9 @@ TEST(AerodynamicLoads, TransferredLoadGivesTheSameCarbodyAccelerationsAsThePoint
   car.evaluate(0.0, car.q().data(), car.v().data(), car.internal().data(), la.data(), nullptr, aa.data(), za.data());
   car.evaluate(0.0, car.q().data(), car.v().data(), car.internal().data(), lb.data(), nullptr, ab.data(), zb.data());
   const std::size_t c = 6 * static_cast<std::size_t>(d.carbody);
+  double worst = 0;
+  for (std::size_t k = c; k < c + 6; ++k) worst = std::max(worst, std::abs(aa[k] - ab[k]) / (std::abs(aa[k]) + 1e-3));
+  std::printf("[figure] transferred load vs point forces: carbody accelerations differ by %.1e relative at most\n", worst);
   for (std::size_t k = c; k < c + 6; ++k) {
     EXPECT_NEAR(aa[k], ab[k], 1e-12 * (std::abs(aa[k]) + 1e-3)) << k;
     // The carbody's longitudinal DOF is held at the car's speed (vehicle README): a_x = 0.
@@ -226,6 +229,8 @@ TEST(AerodynamicLoads, RigidCarStaticsGiveTheLeeRailClosedForm) {
     }
     const double oracle = rigid.rigid(97.22, beta, 25.0);
     EXPECT_NEAR(mean, oracle, 1e-9 * oracle) << "beta " << beta;
+    std::printf("[figure] rigid-car statics, beta_w %.0f deg: windward mean dQ/Q0 %.12f, M_x,lee/(m g b0) %.12f (%.1e relative)\n", beta, mean, oracle,
+                (mean - oracle) / oracle);
     EXPECT_GT(oracle, 0.3);
   }
 }
@@ -251,7 +256,7 @@ TEST(AerodynamicLoads, SuspendedCarUnloadsAtLeastAsMuchAsTheRigidCar) {
   EXPECT_LT(e.lastSettledChange(), 0.01);
   // And not absurdly above it (the sheet: suspension lowers U_c by ~10–20 %; ΔQ ∝ U_rel²).
   EXPECT_LT(suspended, 1.3 * rigid);
-  std::printf("rigid %.5f, suspended %.5f (+%.1f %%), settled change %.2e\n", rigid, suspended, 100 * (suspended / rigid - 1), e.lastSettledChange());
+  std::printf("[figure] quasi-static 25 m/s from the left, 350 km/h: rigid %.5f, suspended %.5f (+%.1f %%), settled change %.2e\n", rigid, suspended, 100 * (suspended / rigid - 1), e.lastSettledChange());
 }
 
 TEST(Cwc, BisectionFindsTheRootToTheToleranceAndChecksTheBracket) {
@@ -284,12 +289,15 @@ TEST(Cwc, RigidCarCurveReproducesTheClosedFormsAndDecreasesWithSpeed) {
     if (urel2 > v * v) {
       const app::CwcBisection b = ec.point(v, 90.0);
       EXPECT_NEAR(b.wind_speed, std::sqrt(urel2 - v * v), 0.05) << v;
+      std::printf("[figure] constant-C CWC %.0f km/h: U_c %.4f m/s (closed form %.4f)\n", v * 3.6, b.wind_speed, std::sqrt(urel2 - v * v));
     }
     const double ap = kCritical / (2 * 2.5);
     const double exact = std::sqrt((-v * v + std::sqrt(std::pow(v, 4) + 4 * ap * ap)) / 2);
     const app::CwcBisection b = es.point(v, 90.0);
     EXPECT_NEAR(b.wind_speed, exact, 0.05) << v;
     EXPECT_NEAR(b.wind_speed, sheet[i], 0.05 + 0.001) << v;
+    std::printf("[figure] sine-law CWC %.0f km/h: U_c %.4f m/s (closed form %.4f, sheet %.3f), %d evaluations\n", v * 3.6, b.wind_speed, exact, sheet[i],
+                b.evaluations);
     EXPECT_LT(b.wind_speed, previous);
     previous = b.wind_speed;
   }

@@ -804,3 +804,22 @@ TEST(Cli, ContactTableCacheNeverChangesResults) {
   expectIdenticalResults(off / "results.h5", cold / "results.h5");
   expectIdenticalResults(off / "results.h5", warm / "results.h5");
 }
+
+// Issue 16: a coefficient table without the yaw range the run needs is bad input: the table's
+// file:line:column, the range it has and the one the run needs, exit 1, and no results; the same
+// from `hstsim cwc`. (A wind direction outside [0, 360) is in broken_cases/.)
+TEST(Cli, AeroTableWithoutTheNeededYawRangeIsBadInput) {
+  const fs::path dir = scratch("aero_yaw_range");
+  const Result r = runHstsim("run cases/vehicle_wind_short.yaml -q -o '" + dir.string() + "' --set aerodynamics.tables.head=aero_table_to_10deg.csv");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("aero_table_to_10deg.csv:12:1: the aerodynamic coefficient table covers psi 0 .. 10 deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs psi 14.42"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+  const Result c = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --method rigid --no-plot -o '" + dir.string() +
+                             "' --set aerodynamics.tables.head=aero_table_to_10deg.csv");
+  EXPECT_EQ(c.code, 1) << c.err;
+  EXPECT_NE(c.err.find("aero_table_to_10deg.csv:12:1:"), std::string::npos) << c.err;
+  const Result a = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --wind-angles 360 --method rigid --no-plot -o '" + dir.string() + "'");
+  EXPECT_EQ(a.code, 1) << a.err;
+  EXPECT_NE(a.err.find("[0, 360)"), std::string::npos) << a.err;
+}
