@@ -18,13 +18,15 @@
 //  - the loads move to the carbody CoG G, F_G = F, M_G = M_R + (r_R − r_G) × F, with r_G the CoG's
 //    displaced position (x0, q_y, height + q_z) in the carbody's track frame, and are rotated into
 //    the carbody's own axes (small rotations, v_body = v − θ × v, as the car model's attachments);
-//    they are Car::attachedLoad() of the carbody, held over the interval, added to what other
-//    couplings (pantographs) attach.
+//    they are Car::attachedLoad() of the carbody, held over the interval (this coupling's alone:
+//    the case check refuses pantographs on the cars of an aerodynamic run, whose coupling writes
+//    the same loads).
 // Options: `ramp` (s) fades the loads in with a half-cosine from the start time (a quasi-static
 // run: the car settles into its equilibrium under the mean load without a step); `admittance`
 // low-passes the relative air velocity per car with a first-order filter of time constant
 // τ = L/U_rel (L = the car's carbody length, the spatial averaging of gusts over the car; exact
-// discretisation over the exchange interval, the state in the checkpoint).
+// discretisation over the exchange interval, each exchange's sample held over the interval before
+// it; the state in the checkpoint).
 // The coefficients are track-fixed (the table's ψ is the yaw against the track). A flexible carbody
 // is refused (the distribution of the air load over its modal points is not known from a
 // six-component table): InputError at construction.

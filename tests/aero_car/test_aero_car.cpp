@@ -316,3 +316,56 @@ TEST(Cwc, CrosswindCriterionIsTheWindwardMeanPerBogie) {
   for (std::size_t w = 0; w < u.size(); w += 2) std::swap(u[w], u[w + 1]);
   EXPECT_DOUBLE_EQ(vehicle::crosswindUnloading(u).max, 0.7);
 }
+
+namespace {
+// A crosswind of U from the left that starts at t1 (a step), uniform along the line.
+class StepWind final : public wind::WindField {
+ public:
+  StepWind(double u, double t1) : u_(u), t1_(t1) {}
+  wind::AirVelocity velocity(double t, double, double) const override { return {0.0, t >= t1_ ? -u_ : 0.0, 0.0}; }
+  wind::AirVelocity mean(double, double) const override { return {0.0, 0.0, 0.0}; }
+  std::vector<std::pair<std::string, std::string>> describe() const override { return {}; }
+
+ private:
+  double u_, t1_;
+};
+}  // namespace
+
+// The admittance option: the relative air velocity low-passed with τ = L/U_rel, discretised
+// exactly. After a step crosswind U at t1 the filtered cross component is
+// −U (1 − exp(−(t − t_s) U_rel/L)) at every exchange (U_rel = √(V² + U²), constant after the step;
+// each exchange's sample is held over the interval before it, so the step counts from the exchange
+// before the first one that sees it, t_s),
+// so ψ = atan2(|w_y|, V) and the side force follow it; the unfiltered coupling sees the step at
+// once. Exact discretisation: only round-off (1e-12) separates them.
+TEST(AerodynamicLoads, AdmittanceFilterFollowsTheFirstOrderStepResponse) {
+  const app::CaseConfig cfg = app::loadCase(kCase, {});
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  // The coupling writes the car's attached load: the test owns the simulation, nothing advances.
+  vehicle::Car& car = const_cast<vehicle::Car&>(sim.vehicle()->car(0));
+  const auto table = coupling::AeroCoefficientTable::read((fs::path(HSTSIM_SOURCE_DIR) / "cases/library/aero/head_ballast.csv").string());
+  coupling::AerodynamicsConfig ac = *cfg.aerodynamics;
+  ac.ramp = 0.0;
+  ac.aerodynamic_damping = false;
+  ac.admittance = true;
+  const double L = 25.0, U = 20.0, V = car.speedAt(0.0), t1 = 0.0105, dt = 1e-3;
+  const StepWind wind(U, t1);
+  coupling::AerodynamicLoadsOnCars filtered("aero", ac, wind, *sim.vehicle(), {&car}, {&table}, {L}, 0.0);
+  double worst = 0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k * dt;
+    filtered.exchange(t);
+    // The first exchange after t1 is k = 11: t_s = 10 dt.
+    const double wy = k >= 11 ? -U * (1.0 - std::exp(-(k - 10) * dt * std::hypot(V, U) / L)) : 0.0;
+    const double psi = std::atan2(std::abs(wy), V);
+    worst = std::max(worst, std::abs(filtered.load(0).yaw - psi));
+    ASSERT_NEAR(filtered.load(0).yaw, psi, 1e-12) << t;
+  }
+  // τ = L/U_rel ≈ 0.25 s: after 0.19 s the filtered yaw is about half the step's.
+  const double full = std::atan2(U, V);
+  EXPECT_GT(filtered.load(0).yaw, 0.4 * full);
+  EXPECT_LT(filtered.load(0).yaw, 0.7 * full);
+  std::printf("[figure] admittance step response: filtered yaw within %.1e rad of the exponential; %.3f of the step after %.3f s (tau %.3f s)\n", worst,
+              filtered.load(0).yaw / full, 0.2 - t1, L / std::hypot(V, U));
+}

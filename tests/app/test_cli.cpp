@@ -823,3 +823,19 @@ TEST(Cli, AeroTableWithoutTheNeededYawRangeIsBadInput) {
   EXPECT_EQ(a.code, 1) << a.err;
   EXPECT_NE(a.err.find("[0, 360)"), std::string::npos) << a.err;
 }
+
+// Issue 16: a car under a mean crosswind with the admittance filter (its state in the
+// checkpoint) restarts bitwise after kill -9 with both integrators; the report gives the car its
+// EN 14067-6 crosswind criterion.
+TEST(Cli, CarUnderCrosswindRestartsBitwiseAndReportsTheCrosswindCriterion) {
+  const fs::path ref = expectVehicleRestartsBitwise("cases/vehicle_wind_short.yaml", "wind");
+  if (ref.empty()) return;
+  const Result r = runHstsim("report '" + (ref / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& cw = j["cars"][0]["crosswind"];
+  ASSERT_EQ(cw["bogies"].size(), 2u);
+  EXPECT_EQ(cw["limit"].get<double>(), 0.9);
+  // 25 m/s from the left at 350 km/h, ramped in over 0.3 s: the windward wheels unload.
+  EXPECT_GT(cw["windward_mean_unloading_max"].get<double>(), 0.2);
+}

@@ -1,6 +1,6 @@
 # A short vehicle run under a mean crosswind (coupling/aero_car): the CRH380A-like car at
 # 350 km/h, 25 m/s from the left, example head table; the bad-input tests override the table
-# (one without the yaw range) and the wind direction.
+# (one without the yaw range) and the wind direction; the restart test kills it at step 350.
 case:
   name: vehicle_wind_short
 simulation:
@@ -34,3 +34,4 @@ aerodynamics:
   tables:
     head: ../../../cases/library/aero/head_ballast.csv
   ramp: 0.3
+  admittance: true       # the filter state is in the checkpoint (the restart test)
