@@ -822,6 +822,12 @@ TEST(Cli, AeroTableWithoutTheNeededYawRangeIsBadInput) {
   const Result a = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --wind-angles 360 --method rigid --no-plot -o '" + dir.string() + "'");
   EXPECT_EQ(a.code, 1) << a.err;
   EXPECT_NE(a.err.find("[0, 360)"), std::string::npos) << a.err;
+  // A flexible carbody is refused (the air load's spread over the modal points is not known).
+  const Result f = runHstsim("run cases/vehicle_short_flexible.yaml -q -o '" + dir.string() +
+                             "' --set 'wind={mean: {speed: 25.0}}' --set 'aerodynamics={tables: {head: ../../../cases/library/aero/head_ballast.csv}}'");
+  EXPECT_EQ(f.code, 1) << f.err;
+  EXPECT_NE(f.err.find("has a flexible carbody"), std::string::npos) << f.err;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
 }
 
 // Issue 16: a car under a mean crosswind with the admittance filter (its state in the
