@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/case_config.hpp"
+#include "coupling/aero_car/aero_loads_on_cars.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
@@ -40,6 +41,7 @@ class Simulation {
   const train::MultibodyTrain* multibodyTrain() const { return multibody_train_.get(); }
   const coupling::TrackAssembly* track() const { return track_.get(); }
   const coupling::PantographsOnCars* pantographBase() const { return pantograph_base_.get(); }
+  const coupling::AerodynamicLoadsOnCars* aerodynamicLoads() const { return aero_loads_.get(); }
   // The track irregularity the cars run on (generated from line.irregularity), or nullptr.
   const line::TrackIrregularity* irregularity() const { return irregularity_.get(); }
   // The case's wind field (from wind:), or nullptr.
@@ -85,6 +87,8 @@ class Simulation {
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;
   std::unique_ptr<train::MultibodyTrain> multibody_train_;
+  std::vector<std::unique_ptr<coupling::AeroCoefficientTable>> aero_tables_;  // head, middle, tail (as given)
+  std::unique_ptr<coupling::AerodynamicLoadsOnCars> aero_loads_;
   Scheduler scheduler_;
   int time_series_ = -1;
 };

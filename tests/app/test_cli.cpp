@@ -846,3 +846,44 @@ TEST(Cli, ContactTableCacheNeverChangesResults) {
   expectIdenticalResults(off / "results.h5", cold / "results.h5");
   expectIdenticalResults(off / "results.h5", warm / "results.h5");
 }
+
+// Issue 16: a coefficient table without the yaw range the run needs is bad input: the table's
+// file:line:column, the range it has and the one the run needs, exit 1, and no results; the same
+// from `hstsim cwc`. (A wind direction outside [0, 360) is in broken_cases/.)
+TEST(Cli, AeroTableWithoutTheNeededYawRangeIsBadInput) {
+  const fs::path dir = scratch("aero_yaw_range");
+  const Result r = runHstsim("run cases/vehicle_wind_short.yaml -q -o '" + dir.string() + "' --set aerodynamics.tables.head=aero_table_to_10deg.csv");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("aero_table_to_10deg.csv:12:1: the aerodynamic coefficient table covers psi 0 .. 10 deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs psi 14.42"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+  const Result c = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --method rigid --no-plot -o '" + dir.string() +
+                             "' --set aerodynamics.tables.head=aero_table_to_10deg.csv");
+  EXPECT_EQ(c.code, 1) << c.err;
+  EXPECT_NE(c.err.find("aero_table_to_10deg.csv:12:1:"), std::string::npos) << c.err;
+  const Result a = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --wind-angles 360 --method rigid --no-plot -o '" + dir.string() + "'");
+  EXPECT_EQ(a.code, 1) << a.err;
+  EXPECT_NE(a.err.find("[0, 360)"), std::string::npos) << a.err;
+  // A flexible carbody is refused (the air load's spread over the modal points is not known).
+  const Result f = runHstsim("run cases/vehicle_short_flexible.yaml -q -o '" + dir.string() +
+                             "' --set 'wind={mean: {speed: 25.0}}' --set 'aerodynamics={tables: {head: ../../../cases/library/aero/head_ballast.csv}}'");
+  EXPECT_EQ(f.code, 1) << f.err;
+  EXPECT_NE(f.err.find("has a flexible carbody"), std::string::npos) << f.err;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+}
+
+// Issue 16: a car under a mean crosswind with the admittance filter (its state in the
+// checkpoint) restarts bitwise after kill -9 with both integrators; the report gives the car its
+// EN 14067-6 crosswind criterion.
+TEST(Cli, CarUnderCrosswindRestartsBitwiseAndReportsTheCrosswindCriterion) {
+  const fs::path ref = expectVehicleRestartsBitwise("cases/vehicle_wind_short.yaml", "wind");
+  if (ref.empty()) return;
+  const Result r = runHstsim("report '" + (ref / "results.h5").string() + "' --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& cw = j["cars"][0]["crosswind"];
+  ASSERT_EQ(cw["bogies"].size(), 2u);
+  EXPECT_EQ(cw["limit"].get<double>(), 0.9);
+  // 25 m/s from the left at 350 km/h, ramped in over 0.3 s: the windward wheels unload.
+  EXPECT_GT(cw["windward_mean_unloading_max"].get<double>(), 0.2);
+}
