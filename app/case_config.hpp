@@ -24,6 +24,7 @@
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/moving_loads/moving_sprung_masses.hpp"
 #include "subsystems/pantograph/pantograph_config.hpp"
+#include "subsystems/power_supply/power_supply_config.hpp"
 #include "subsystems/track/track_config.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
 
@@ -218,6 +219,7 @@ struct CaseConfig {
   std::optional<vehicle::VehicleConfig> vehicle;
   std::optional<train::MultibodyTrainConfig> multibody_train;
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
+  std::optional<power_supply::PowerSupplyConfig> power_supply;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -242,6 +244,8 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
+    v.optionalSection("power_supply", power_supply,
+                      {"", "2x25 kV autotransformer traction power network along the line, solved at every macro step with the trains as loads (prescribed trains in power_supply.trains)"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
@@ -328,9 +332,10 @@ struct CaseConfig {
               "checkpoint.segment must be a multiple of track.substructure_interval macro steps");
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
+    if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
     v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||
-                multibody_train.has_value(), "case",
-            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail and/or longitudinal_train");
+                multibody_train.has_value() || power_supply.has_value(), "case",
+            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail, longitudinal_train and/or power_supply");
     v.check(!(vehicle && multibody_train), "multibody_train", "give either vehicle (one car) or multibody_train, not both");
     v.check((vehicle.has_value() || multibody_train.has_value()) == wheel_rail.has_value() && (!(vehicle || multibody_train) || line.has_value()), "vehicle",
             "vehicle (or multibody_train), wheel_rail and line come together (the cars run on the line through their wheel-rail contact)");
@@ -364,7 +369,7 @@ struct CaseConfig {
               "line.irregularity must cover the wheels' path: from start - (bogie_semi_spacing + semi_wheelbase) to the car's last chainage + the same");
     }
     {
-      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train"};
+      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
       bool unique = true;
       for (const auto& p : pantographs) unique = names.insert(p.name).second && unique;
       v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train, multibody_train");

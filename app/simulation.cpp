@@ -152,6 +152,12 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     longitudinal_train_ = std::make_unique<train::LongitudinalTrain>("longitudinal_train", *config_.longitudinal_train);
     scheduler_.add(*longitudinal_train_);
   }
+  if (config_.power_supply) {
+    // The traction network: its prescribed trains (power_supply.trains) load it at every macro
+    // step; it advances last, so a train's pantograph voltage is one macro step old for it.
+    power_supply_ = std::make_unique<power_supply::TractionPowerSupply>("power_supply", *config_.power_supply);
+    scheduler_.add(*power_supply_);
+  }
 }
 
 void Simulation::initialize() {

@@ -14,6 +14,7 @@
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
+#include "subsystems/power_supply/power_supply_component.hpp"
 #include "subsystems/train/longitudinal_train_component.hpp"
 #include "subsystems/train/multibody_train.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
@@ -38,6 +39,7 @@ class Simulation {
   const train::MultibodyTrain* multibodyTrain() const { return multibody_train_.get(); }
   const coupling::TrackAssembly* track() const { return track_.get(); }
   const coupling::PantographsOnCars* pantographBase() const { return pantograph_base_.get(); }
+  const power_supply::TractionPowerSupply* powerSupply() const { return power_supply_.get(); }
   // The track irregularity the cars run on (generated from line.irregularity), or nullptr.
   const line::TrackIrregularity* irregularity() const { return irregularity_.get(); }
 
@@ -58,6 +60,7 @@ class Simulation {
   std::unique_ptr<coupling::PantographCatenaryContact> contact_;
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs
   std::unique_ptr<train::LongitudinalTrain> longitudinal_train_;
+  std::unique_ptr<power_supply::TractionPowerSupply> power_supply_;  // the traction network (issue 17)
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;

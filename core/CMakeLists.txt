@@ -8,6 +8,7 @@ add_library(hstsim_core
   src/modal.cpp
   src/serial_vector_ops.cpp
   src/sparse_factor.cpp
+  src/complex_sparse_lu.cpp
   src/cosim.cpp
   src/signal.cpp
 )
