@@ -4,12 +4,20 @@
 // (subsystems/power_supply/README.md). SI units throughout: V, A, W, Ω, Ω/km for line
 // impedances as the reference sheet gives them, S/km for the rails' leakage, m for chainage.
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "hstsim/core/schema.hpp"
 
 namespace hstsim::power_supply {
+
+// A number for messages: "31000", "0.5", "1.2e+06".
+inline std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
 
 // One conductor of a track's cross-section. Conductors with the same `group` are bonded in
 // parallel (the same voltage everywhere: contact wire + messenger; rails + protective wire) and
@@ -316,7 +324,7 @@ struct PowerSupplyConfig {
       for (const auto& ss : substations) fed = fed || (ss.chainage >= a && ss.chainage <= b);
       const std::string key = k < splits.size() ? splits[k].key : (k > 0 ? splits[k - 1].key : std::string("substations"));
       v.check(fed, key.c_str(),
-              "the feeding section from " + std::to_string(a) + " m to " + std::to_string(b) + " m has no substation: its contact wire and feeder are isolated");
+              "the feeding section from " + num(a) + " m to " + num(b) + " m has no substation: its contact wire and feeder are isolated");
     }
   }
 
@@ -352,8 +360,8 @@ struct PowerSupplyConfig {
         }
       const std::string key = "power_supply.trains[" + std::to_string(i) + "]";
       v.check(lo >= start && hi <= end, key.c_str(),
-              "train '" + c.name + "' runs beyond the electrified line [" + std::to_string(start) + ", " + std::to_string(end) + "] m during the run (its pantographs cover " +
-                  std::to_string(lo) + " to " + std::to_string(hi) + " m): an isolated train");
+              "train '" + c.name + "' runs beyond the electrified line [" + num(start) + ", " + num(end) + "] m during the run (its pantographs cover " +
+                  num(lo) + " to " + num(hi) + " m): an isolated train");
       bool neutral = false;
       for (int j = 0; j < c.pantographs; ++j) {
         const double x = leadChainage(c, t0) - travelDirection(c) * c.pantograph_spacing * j;

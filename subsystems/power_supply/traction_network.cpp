@@ -47,7 +47,7 @@ TractionNetwork::TractionNetwork(const PowerSupplyConfig& config)
   }
   for (FixedStation& f : fixed_) {
     f.tied = !f.substations.empty() || !f.autotransformers.empty();
-    if (f.split && f.tied) throw InputError("power_supply: a sectioning post or neutral section at the chainage of a substation or AT post (" + std::to_string(f.x) + " m) is not modelled: move it by more than merge_distance");
+    if (f.split && f.tied) throw InputError("power_supply: a sectioning post or neutral section at the chainage of a substation or AT post (" + num(f.x) + " m) is not modelled: move it by more than merge_distance");
   }
   for (const auto& pp : config_.paralleling_posts)
     for (FixedStation& f : fixed_)
@@ -261,10 +261,10 @@ void TractionNetwork::solve(double t, bool fresh, const std::string& subsystem) 
     if (!p.load.collecting) continue;
     if (p.chainage < config_.start || p.chainage > config_.end)
       throw SolverError(subsystem, t, -1,
-                        "pantograph '" + p.name + "' at chainage " + std::to_string(p.chainage) + " m is collecting outside the electrified line [" +
-                            std::to_string(config_.start) + ", " + std::to_string(config_.end) + "] m (an isolated train)");
+                        "pantograph '" + p.name + "' at chainage " + num(p.chainage) + " m is collecting outside the electrified line [" +
+                            num(config_.start) + ", " + num(config_.end) + "] m (an isolated train)");
     if (inNeutralSection(p.chainage))
-      throw SolverError(subsystem, t, -1, "pantograph '" + p.name + "' at chainage " + std::to_string(p.chainage) + " m is collecting in a neutral section (an isolated train: it must not collect there)");
+      throw SolverError(subsystem, t, -1, "pantograph '" + p.name + "' at chainage " + num(p.chainage) + " m is collecting in a neutral section (an isolated train: it must not collect there)");
   }
   assemble(fresh);
   struct Loads final : PhasorNetwork::LoadFunction {
@@ -288,8 +288,8 @@ void TractionNetwork::solve(double t, bool fresh, const std::string& subsystem) 
     const PantographInput& p = pantographs_[static_cast<std::size_t>(owner[static_cast<std::size_t>(std::max(r.worst_port, 0))])];
     const Complex u = net_.portVoltage(std::max(r.worst_port, 0));
     throw SolverError(subsystem, t, r.iterations,
-                      "the load flow did not converge: pantograph '" + p.name + "' at chainage " + std::to_string(p.chainage) + " m demands " +
-                          std::to_string(p.load.power / 1e6) + " MW, the voltage there is " + kilovolts(std::abs(u)) +
+                      "the load flow did not converge: pantograph '" + p.name + "' at chainage " + num(p.chainage) + " m demands " +
+                          num(p.load.power / 1e6) + " MW, the voltage there is " + kilovolts(std::abs(u)) +
                           " (no constant-power solution: the network cannot carry the load; enable power_supply.load.limitation or reduce the load)");
   }
   for (std::size_t k = 0; k < pantographs_.size(); ++k)

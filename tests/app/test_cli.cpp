@@ -804,3 +804,36 @@ TEST(Cli, ContactTableCacheNeverChangesResults) {
   expectIdenticalResults(off / "results.h5", cold / "results.h5");
   expectIdenticalResults(off / "results.h5", warm / "results.h5");
 }
+
+TEST(Cli, PowerSupplyEn50641LikeRegressionAndRestart) {
+  // cases/power_supply/en50641_like.yaml is a REGRESSION, not an oracle (the standard's
+  // reference results were not available): the values below were produced by this code when the
+  // network was written (issue 17) and guard against unintended changes; 1e-6 relative leaves
+  // room for round-off from other compilers only. A kill -9 between checkpoints and a restart
+  // give bitwise the uninterrupted run.
+  const std::string c = "'" + std::string(HSTSIM_SOURCE_DIR) + "/cases/power_supply/en50641_like.yaml'";
+  const fs::path ref = scratch("ps_ref"), killed = scratch("ps_kill");
+  ASSERT_EQ(runHstsim("run " + c + " -q -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + c + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=3517").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  const hstsim::io::ResultsReader r(ref / "results.h5");
+  const Eigen::MatrixXd t = r.read("time"), u = r.read("power_supply/pantograph_voltage"), p = r.read("power_supply/substation_active_power"),
+                        at = r.read("power_supply/at_current");
+  ASSERT_EQ(u.rows(), 721);
+  ASSERT_EQ(u.cols(), 4);
+  struct Row {
+    int row;
+    double u0, u2, p, at1;
+  };
+  for (const Row& e : {Row{100, 26645.3597416018, 25954.8106473447, 25664000.299621705, 151.6513985185},
+                       Row{400, 26085.2666144492, 26208.4552932553, 18591820.703423075, 401.4015825801},
+                       Row{700, 26174.5066700386, 27375.8417850778, 9307481.749476196, 2.7289255142}}) {
+    EXPECT_DOUBLE_EQ(t(e.row, 0), e.row * 1.0);
+    EXPECT_NEAR(u(e.row, 0), e.u0, 1e-6 * e.u0) << e.row;
+    EXPECT_NEAR(u(e.row, 2), e.u2, 1e-6 * e.u2) << e.row;
+    EXPECT_NEAR(p(e.row, 0), e.p, 1e-6 * e.p) << e.row;
+    EXPECT_NEAR(at(e.row, 0), e.at1, 1e-6 * std::max(e.at1, 100.0)) << e.row;
+  }
+}
