@@ -403,6 +403,8 @@ struct CaseConfig {
             "with bridge.integrator.method sdirk, simulation.macro_step must be a multiple of bridge.integrator.max_step (the fixed step; with a track the girders use track.integrator)");
     v.check(!catenary || fixedStepFits(catenary->integrator), "catenary",
             "with catenary.integrator.method sdirk, simulation.macro_step must be a multiple of catenary.integrator.max_step (the fixed step)");
+    v.check(!power_supply || power_supply->interval == 0.0 || (multiple(power_supply->interval, H) && multiple(checkpoint.segment, power_supply->interval)), "power_supply",
+            "power_supply.interval must be a multiple of simulation.macro_step, and checkpoint.segment a multiple of it");
     v.check(!longitudinal_train || multiple(H, longitudinal_train->time_step), "longitudinal_train",
             "simulation.macro_step must be a multiple of longitudinal_train.time_step");
     bool pantograph_steps = true;

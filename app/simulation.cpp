@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include "hstsim/core/error.hpp"
@@ -155,7 +156,9 @@ Simulation::Simulation(const CaseConfig& config, int threads)
   if (config_.power_supply) {
     // The traction network: its prescribed trains (power_supply.trains) load it at every macro
     // step; it advances last, so a train's pantograph voltage is one macro step old for it.
-    power_supply_ = std::make_unique<power_supply::TractionPowerSupply>("power_supply", *config_.power_supply);
+    const double every = config_.power_supply->interval / config_.simulation.macro_step;
+    power_supply_ = std::make_unique<power_supply::TractionPowerSupply>("power_supply", *config_.power_supply,
+                                                                        config_.power_supply->interval > 0 ? static_cast<int>(std::llround(every)) : 1);
     scheduler_.add(*power_supply_);
   }
 }

@@ -33,3 +33,7 @@ set_target_properties(bench_train_multibody PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(bench_track_substructure_kernels track_substructure_kernels.cpp)
 target_link_libraries(bench_track_substructure_kernels PRIVATE hstsim_subsystems hstsim_project_options)
 set_target_properties(bench_track_substructure_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+# The traction network solve per exchange: 1, 2, 10 trains on a 60 km two-track AT section.
+add_executable(bench_power_supply power_supply_network.cpp)
+target_link_libraries(bench_power_supply PRIVATE hstsim_subsystems hstsim_project_options)
+set_target_properties(bench_power_supply PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

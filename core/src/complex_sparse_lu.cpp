@@ -71,9 +71,10 @@ void ComplexSparseLu::refactor(const std::vector<std::complex<double>>& values) 
   ++refactorisations_;
 }
 
-void ComplexSparseLu::solve(std::complex<double>* b) const {
+void ComplexSparseLu::solve(std::complex<double>* b, int nrhs) const {
   Impl& f = *impl_;
-  if (!klu_z_solve(f.symbolic, f.numeric, f.n, 1, reinterpret_cast<double*>(b), &f.common))
+  if (nrhs < 1 || f.n == 0) return;
+  if (!klu_z_solve(f.symbolic, f.numeric, f.n, nrhs, reinterpret_cast<double*>(b), &f.common))
     throw std::runtime_error("KLU (complex): solve failed, status " + std::to_string(f.common.status));
 }
 

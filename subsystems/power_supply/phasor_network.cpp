@@ -142,14 +142,24 @@ PhasorNetwork::SolveResult PhasorNetwork::solve(const LoadFunction& load, double
   for (std::size_t i = 0; i < n; ++i)
     if (fixed_[i]) v_oc_[i] = fixed_value_[i];
   auto at = [&](const std::vector<Complex>& v, int node) { return node == kEarth ? Complex{} : v[static_cast<std::size_t>(node)]; };
-  // Response to a unit load current at each port (drawn from a, returned into b).
+  // Response to a unit load current at each port (drawn from a, returned into b): all ports'
+  // right-hand sides in one multi-column solve.
+  const auto nf = static_cast<std::size_t>(free);
+  rhs_block_.assign(nf * mm, Complex{});
   for (int j = 0; j < m; ++j) {
-    std::fill(rhs_.begin(), rhs_.end(), Complex{});
+    Complex* r = rhs_block_.data() + static_cast<std::size_t>(j) * nf;
     const int a = port_a_[static_cast<std::size_t>(j)], b = port_b_[static_cast<std::size_t>(j)];
-    if (a != kEarth && unknown_[static_cast<std::size_t>(a)] >= 0) rhs_[static_cast<std::size_t>(unknown_[static_cast<std::size_t>(a)])] -= 1.0;
-    if (b != kEarth && unknown_[static_cast<std::size_t>(b)] >= 0) rhs_[static_cast<std::size_t>(unknown_[static_cast<std::size_t>(b)])] += 1.0;
-    solveInto(rhs_, tmp_);
-    std::copy(tmp_.begin(), tmp_.end(), w_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(j) * n));
+    if (a != kEarth && unknown_[static_cast<std::size_t>(a)] >= 0) r[unknown_[static_cast<std::size_t>(a)]] -= 1.0;
+    if (b != kEarth && unknown_[static_cast<std::size_t>(b)] >= 0) r[unknown_[static_cast<std::size_t>(b)]] += 1.0;
+  }
+  if (free > 0 && m > 0) lu_.solve(rhs_block_.data(), m);
+  for (int j = 0; j < m; ++j) {
+    const Complex* r = rhs_block_.data() + static_cast<std::size_t>(j) * nf;
+    Complex* w = w_.data() + static_cast<std::size_t>(j) * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int u = unknown_[i];
+      w[i] = u >= 0 ? r[u] : Complex{};
+    }
   }
   for (int k = 0; k < m; ++k) {
     const int a = port_a_[static_cast<std::size_t>(k)], b = port_b_[static_cast<std::size_t>(k)];

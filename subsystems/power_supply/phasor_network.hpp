@@ -83,7 +83,7 @@ class PhasorNetwork {
   std::vector<Complex> values_;
   ComplexSparseLu lu_;
   // Solution.
-  std::vector<Complex> v_, v_oc_, w_, u_oc_, z_ports_, i_port_, rhs_, tmp_, source_current_;
+  std::vector<Complex> v_, v_oc_, w_, rhs_block_, u_oc_, z_ports_, i_port_, rhs_, tmp_, source_current_;
   Eigen::MatrixXd jac_;
   Eigen::VectorXd f_, f_trial_, du_;
   Eigen::PartialPivLU<Eigen::MatrixXd> newton_lu_;

@@ -30,8 +30,8 @@ double TractionPowerSupply::trainPower(const PrescribedTrainConfig& c, double t)
   return c.power_time.empty() ? interpolate(c.power_chainage, c.power, trainChainage(c, t)) : interpolate(c.power_time, c.power, t);
 }
 
-TractionPowerSupply::TractionPowerSupply(std::string name, const PowerSupplyConfig& config)
-    : Component(std::move(name)), config_(config), network_(config) {
+TractionPowerSupply::TractionPowerSupply(std::string name, const PowerSupplyConfig& config, int solve_every)
+    : Component(std::move(name)), config_(config), network_(config), solve_every_(std::max(solve_every, 1)) {
   std::vector<PantographInput> p;
   for (std::size_t i = 0; i < config_.trains.size(); ++i) {
     const auto& tc = config_.trains[i];
@@ -102,10 +102,14 @@ void TractionPowerSupply::solveAt(double t) {
 void TractionPowerSupply::initialize(double t0) {
   for (auto& p : network_.pantographs()) p.load.traction_fraction = p.load.regeneration_fraction = 1.0;
   fresh_ = true;
+  step_ = 0;
   solveAt(t0);
 }
 
-void TractionPowerSupply::advance(double t, double h) { solveAt(t + h); }
+void TractionPowerSupply::advance(double t, double h) {
+  ++step_;
+  if (step_ % solve_every_ == 0) solveAt(t + h);
+}
 
 void TractionPowerSupply::declareOutputs(OutputRecorder& out) {
   std::vector<std::string> pans, subs, subs_i, ats;
@@ -170,6 +174,7 @@ void TractionPowerSupply::saveState(StateArchive& archive) const {
   archive.putReals(p + "regeneration_fraction", rg);
   archive.putReals(p + "pantograph_voltage", voltage_);
   archive.putInt(p + "solves", solves_);
+  archive.putInt(p + "step", step_);
   archive.putInt(p + "iterations", iterations_);
 }
 
@@ -185,6 +190,7 @@ void TractionPowerSupply::loadState(const StateArchive& archive) {
   }
   voltage_.assign(v.begin(), v.end());
   solves_ = archive.integer(p + "solves");
+  step_ = archive.integer(p + "step");
   iterations_ = archive.integer(p + "iterations");
   fresh_ = true;
 }

@@ -18,7 +18,8 @@ namespace hstsim::power_supply {
 
 class TractionPowerSupply final : public Component {
  public:
-  TractionPowerSupply(std::string name, const PowerSupplyConfig& config);
+  // `solve_every`: macro steps between network solves (power_supply.interval / macro step).
+  TractionPowerSupply(std::string name, const PowerSupplyConfig& config, int solve_every = 1);
 
   // An externally driven pantograph (before initialize). Returns its index k.
   std::size_t addPantograph(const std::string& name, int track);
@@ -53,6 +54,8 @@ class TractionPowerSupply final : public Component {
   std::vector<int> train_of_;   // prescribed train per pantograph (−1 external)
   std::vector<double> voltage_, row_;
   bool fresh_ = true;
+  int solve_every_ = 1;
+  std::int64_t step_ = 0;  // macro steps advanced since t0
   long solves_ = 0, iterations_ = 0;
   int series_[10] = {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
 };

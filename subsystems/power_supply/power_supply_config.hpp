@@ -268,11 +268,13 @@ struct PowerSupplyConfig {
   LoadConfig load;
   std::vector<PrescribedTrainConfig> trains;
   double merge_distance = 0.01;  // m
+  double interval = 0.0;         // s, 0 = every macro step
 
   template <class V>
   void visit(V& v) {
     namespace s = schema;
     v.required("start", start, {"m", "Chainage where the electrified line begins"});
+    v.optional("interval", interval, {"s", "Time between network solves (a multiple of simulation.macro_step; the voltages are held in between); 0 = every macro step"}, s::nonNegative());
     v.required("end", end, {"m", "Chainage where it ends"});
     v.optional("nominal_voltage", nominal_voltage, {"V", "Nominal voltage U_n (contact wire-rail), constant-current loads draw P / U_n"}, s::positive());
     v.section("line", line, {"", "Conductors (simplified Carson impedances, bonded and Kron-reduced to C-R-F per track)"}, true);

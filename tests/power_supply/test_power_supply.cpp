@@ -101,6 +101,23 @@ TEST(Carson, KronReductionPreservesComplexPowerAndBondsTheGroups) {
   EXPECT_LT((zr - zr.transpose()).norm(), 1e-12 * zr.norm());
 }
 
+TEST(Carson, ReducedLibraryLineAgainstAnIndependentCalculation) {
+  // One track of the library line reduced to C–R–F by an independent numpy script
+  // (scripts/power_supply_reduced_impedance.py, its own Carson matrix, bonding transform and
+  // Kron reduction), printed to 4 decimals: bound half a unit of the last digit.
+  LineConductorsConfig line = libraryLine();
+  line.tracks.resize(1);
+  const ComplexMatrix z = reducedLineImpedance(line);
+  const double tol = 0.5e-4;
+  auto near = [&](Complex a, Complex b) { return std::abs(a.real() - b.real()) <= tol && std::abs(a.imag() - b.imag()) <= tol; };
+  EXPECT_TRUE(near(z(0, 0), {0.2129, 0.6295})) << z(0, 0);
+  EXPECT_TRUE(near(z(1, 1), {0.0743, 0.4506})) << z(1, 1);
+  EXPECT_TRUE(near(z(2, 2), {0.1084, 0.7163})) << z(2, 2);
+  EXPECT_TRUE(near(z(0, 1), {0.0488, 0.3315})) << z(0, 1);
+  EXPECT_TRUE(near(z(0, 2), {0.0489, 0.3238})) << z(0, 2);
+  EXPECT_TRUE(near(z(1, 2), {0.0429, 0.3098})) << z(1, 2);
+}
+
 // ---------------------------------------------------------------------------------------------
 // §12.10 One train from an ideal source through a resistive line
 
@@ -517,34 +534,38 @@ TEST(Component, PrescribedTrainsAndRestartFromItsStateAreBitwiseTheSame) {
   PowerSupplyConfig cfg = read(libraryNetwork() + "  load: {hysteresis: 300}\n" +
                                "  trains:\n    - {name: a, start: 1000, speed: 80, power_time: [0, 50], power: [20.0e6, 30.0e6], pantographs: 2}\n"
                                "    - {name: b, track: 1, time: [0, 100], chainage: [29000, 21000], power_chainage: [0, 30000], power: [-5.0e6, 15.0e6]}\n");
-  TractionPowerSupply ref("power_supply", cfg);
-  EXPECT_EQ(ref.pantographCount(), 3u);
-  ref.initialize(0.0);
-  StateArchive at50;
-  std::vector<double> v_ref;
-  for (int k = 0; k < 100; ++k) {
-    if (k % 10 == 0) ref.beginSegment(0.5 * k);
-    if (k == 50) ref.saveState(at50);
-    ref.advance(0.5 * k, 0.5);
-    if (k >= 50)
-      for (std::size_t p = 0; p < 3; ++p) v_ref.push_back(ref.pantographVoltage(p));
+  for (int every : {1, 5}) {  // a solve at every macro step, and every 5 (voltages held between)
+    TractionPowerSupply ref("power_supply", cfg, every);
+    EXPECT_EQ(ref.pantographCount(), 3u);
+    ref.initialize(0.0);
+    StateArchive at50;
+    std::vector<double> v_ref;
+    for (int k = 0; k < 100; ++k) {
+      if (k % 10 == 0) ref.beginSegment(0.5 * k);
+      if (k == 50) ref.saveState(at50);
+      ref.advance(0.5 * k, 0.5);
+      if (k >= 50)
+        for (std::size_t p = 0; p < 3; ++p) v_ref.push_back(ref.pantographVoltage(p));
+    }
+    // Lead pantograph at 1000 + 80 t, the second 200 m behind; train b by its table (t = 50 s is
+    // a solve instant for both intervals).
+    EXPECT_DOUBLE_EQ(ref.network().pantographs()[0].chainage, 1000 + 80 * 50.0);
+    EXPECT_DOUBLE_EQ(ref.network().pantographs()[1].chainage, 800 + 80 * 50.0);
+    EXPECT_DOUBLE_EQ(ref.network().pantographs()[2].chainage, 29000 - 8000 * 0.5);
+    EXPECT_DOUBLE_EQ(ref.network().pantographs()[0].load.power, 15e6);  // 30 MW shared by two
+    TractionPowerSupply again("power_supply", cfg, every);
+    again.initialize(0.0);
+    again.loadState(at50);
+    std::vector<double> v;
+    for (int k = 50; k < 100; ++k) {
+      if (k % 10 == 0) again.beginSegment(0.5 * k);
+      again.advance(0.5 * k, 0.5);
+      for (std::size_t p = 0; p < 3; ++p) v.push_back(again.pantographVoltage(p));
+    }
+    ASSERT_EQ(v.size(), v_ref.size());
+    for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], v_ref[i]) << every << " " << i;
+    if (every == 5) EXPECT_EQ(v_ref[3], v_ref[0]);  // held between solves
   }
-  // Lead pantograph at 1000 + 80 t, the second 200 m behind; train b by its table.
-  EXPECT_DOUBLE_EQ(ref.network().pantographs()[0].chainage, 1000 + 80 * 50.0);
-  EXPECT_DOUBLE_EQ(ref.network().pantographs()[1].chainage, 800 + 80 * 50.0);
-  EXPECT_DOUBLE_EQ(ref.network().pantographs()[2].chainage, 29000 - 8000 * 0.5);
-  EXPECT_DOUBLE_EQ(ref.network().pantographs()[0].load.power, 15e6);  // 30 MW shared by two
-  TractionPowerSupply again("power_supply", cfg);
-  again.initialize(0.0);
-  again.loadState(at50);
-  std::vector<double> v;
-  for (int k = 50; k < 100; ++k) {
-    if (k % 10 == 0) again.beginSegment(0.5 * k);
-    again.advance(0.5 * k, 0.5);
-    for (std::size_t p = 0; p < 3; ++p) v.push_back(again.pantographVoltage(p));
-  }
-  ASSERT_EQ(v.size(), v_ref.size());
-  for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], v_ref[i]) << i;
 }
 
 TEST(Component, ExternalPantographsTakeTheirLoadFromSetLoad) {

@@ -24,8 +24,8 @@ class ComplexSparseLu {
   // Same pattern and pivot order, new values: no allocation. Falls back to factor() when the
   // pivots have become poor (KLU's reciprocal pivot growth below 1e-12).
   void refactor(const std::vector<std::complex<double>>& values);
-  // Solves in place (b: n values).
-  void solve(std::complex<double>* b) const;
+  // Solves in place: b holds `nrhs` right-hand sides of n values each, one after the other.
+  void solve(std::complex<double>* b, int nrhs = 1) const;
   int size() const { return n_; }
   bool analyzed() const { return analyzed_; }
   bool factored() const { return factored_; }
