@@ -140,6 +140,32 @@ nlohmann::json longitudinalTrain(const io::ResultsReader& r) {
   return out;
 }
 
+// Traction power supply: per pantograph the voltage range and the largest current; per
+// substation the largest active power and the energy delivered over the run (trapezoidal rule
+// over the output rows).
+nlohmann::json powerSupply(const io::ResultsReader& r) {
+  const Eigen::MatrixXd t = r.read("time");
+  nlohmann::json pans = nlohmann::json::array(), subs = nlohmann::json::array();
+  const auto paths = r.seriesPaths();
+  if (std::find(paths.begin(), paths.end(), "power_supply/pantograph_voltage") != paths.end()) {
+    const Eigen::MatrixXd u = r.read("power_supply/pantograph_voltage"), i = r.read("power_supply/pantograph_current");
+    const auto names = r.columns("power_supply/pantograph_voltage");
+    for (Eigen::Index k = 0; k < u.cols(); ++k)
+      pans.push_back({{"name", names[static_cast<std::size_t>(k)]},
+                      {"min_voltage_V", u.rows() ? u.col(k).minCoeff() : 0.0},
+                      {"max_voltage_V", u.rows() ? u.col(k).maxCoeff() : 0.0},
+                      {"max_current_A", i.rows() ? i.col(k).maxCoeff() : 0.0}});
+  }
+  const Eigen::MatrixXd p = r.read("power_supply/substation_active_power");
+  const auto names = r.columns("power_supply/substation_active_power");
+  for (Eigen::Index k = 0; k < p.cols(); ++k) {
+    double energy = 0;
+    for (Eigen::Index row = 1; row < p.rows(); ++row) energy += 0.5 * (p(row, k) + p(row - 1, k)) * (t(row, 0) - t(row - 1, 0));
+    subs.push_back({{"name", names[static_cast<std::size_t>(k)]}, {"max_active_power_W", p.rows() ? p.col(k).maxCoeff() : 0.0}, {"energy_J", energy}});
+  }
+  return {{"pantographs", pans}, {"substations", subs}};
+}
+
 // Car ends of the multibody train: the largest compression and tension (coupler + dampers along
 // x), the coupler's extension and closing, its largest lateral force and the windshield's yaw
 // moment.
@@ -649,6 +675,7 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
     }
   }
   if (has("longitudinal_train/car_speed")) j["longitudinal_train"] = longitudinalTrain(r);
+  if (has("power_supply/substation_active_power")) j["power_supply"] = powerSupply(r);
   return j;
 }
 
@@ -792,6 +819,20 @@ std::string formatReport(const nlohmann::json& j) {
       std::snprintf(line, sizeof line, "  %5s   %20.1f   %16.1f   %8.1f / %.1f\n", e["end"].get<std::string>().c_str(),
                     1e-3 * e["max_compression_N"].get<double>(), 1e-3 * e["max_tension_N"].get<double>(),
                     1e3 * e["max_extension_m"].get<double>(), 1e3 * e["max_closing_m"].get<double>());
+      o << line;
+    }
+  }
+  if (j.contains("power_supply")) {
+    o << "power supply: pantographs\n  pantograph        min voltage [kV]   max voltage [kV]   max current [A]\n";
+    for (const auto& e : j["power_supply"]["pantographs"]) {
+      std::snprintf(line, sizeof line, "  %-16s  %16.3f   %16.3f   %15.1f\n", e["name"].get<std::string>().c_str(), 1e-3 * e["min_voltage_V"].get<double>(),
+                    1e-3 * e["max_voltage_V"].get<double>(), e["max_current_A"].get<double>());
+      o << line;
+    }
+    o << "power supply: substations\n  substation        max active power [MW]   energy [MWh]\n";
+    for (const auto& e : j["power_supply"]["substations"]) {
+      std::snprintf(line, sizeof line, "  %-16s  %21.3f   %12.4f\n", e["name"].get<std::string>().c_str(), 1e-6 * e["max_active_power_W"].get<double>(),
+                    e["energy_J"].get<double>() / 3.6e9);
       o << line;
     }
   }

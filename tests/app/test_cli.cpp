@@ -836,4 +836,14 @@ TEST(Cli, PowerSupplyEn50641LikeRegressionAndRestart) {
     EXPECT_NEAR(p(e.row, 0), e.p, 1e-6 * e.p) << e.row;
     EXPECT_NEAR(at(e.row, 0), e.at1, 1e-6 * std::max(e.at1, 100.0)) << e.row;
   }
+  // The report: every pantograph's voltage range, the substation's energy (trapezoidal rule over
+  // the 1 s rows: between 720 s times the smallest and the largest power).
+  const Result rep = runHstsim("report '" + ref.string() + "' --json");
+  ASSERT_EQ(rep.code, 0) << rep.err;
+  const auto j = nlohmann::json::parse(rep.out);
+  ASSERT_EQ(j["power_supply"]["pantographs"].size(), 4u);
+  EXPECT_DOUBLE_EQ(j["power_supply"]["pantographs"][0]["min_voltage_V"].get<double>(), u.col(0).minCoeff());
+  const double energy = j["power_supply"]["substations"][0]["energy_J"].get<double>();
+  EXPECT_GT(energy, 720.0 * p.col(0).minCoeff());
+  EXPECT_LT(energy, 720.0 * p.col(0).maxCoeff());
 }
