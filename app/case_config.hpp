@@ -26,6 +26,7 @@
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/moving_loads/moving_sprung_masses.hpp"
 #include "subsystems/pantograph/pantograph_config.hpp"
+#include "subsystems/power_supply/power_supply_config.hpp"
 #include "subsystems/track/track_config.hpp"
 #include "subsystems/vehicle/vehicle.hpp"
 #include "subsystems/wind/wind_config.hpp"
@@ -247,6 +248,7 @@ struct CaseConfig {
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
   std::optional<wind::WindConfig> wind;
   std::optional<coupling::AerodynamicsConfig> aerodynamics;
+  std::optional<power_supply::PowerSupplyConfig> power_supply;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -274,6 +276,8 @@ struct CaseConfig {
     v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires, cars)"});
     v.optionalSection("aerodynamics", aerodynamics,
                       {"", "Quasi-steady aerodynamic loads on the cars from the wind (coefficient tables per car position, coupling/aero_car); needs wind and vehicle or multibody_train"});
+    v.optionalSection("power_supply", power_supply,
+                      {"", "2x25 kV autotransformer traction power network along the line, solved at every macro step with the trains as loads (prescribed trains in power_supply.trains)"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
@@ -360,9 +364,10 @@ struct CaseConfig {
               "checkpoint.segment must be a multiple of track.substructure_interval macro steps");
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
+    if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
     v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||
-                multibody_train.has_value(), "case",
-            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail and/or longitudinal_train");
+                multibody_train.has_value() || power_supply.has_value(), "case",
+            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail, longitudinal_train and/or power_supply");
     v.check(!(vehicle && multibody_train), "multibody_train", "give either vehicle (one car) or multibody_train, not both");
     v.check((vehicle.has_value() || multibody_train.has_value()) == wheel_rail.has_value() && (!(vehicle || multibody_train) || line.has_value()), "vehicle",
             "vehicle (or multibody_train), wheel_rail and line come together (the cars run on the line through their wheel-rail contact)");
@@ -396,7 +401,7 @@ struct CaseConfig {
               "line.irregularity must cover the wheels' path: from start - (bogie_semi_spacing + semi_wheelbase) to the car's last chainage + the same");
     }
     {
-      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train"};
+      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
       bool unique = true;
       for (const auto& p : pantographs) unique = names.insert(p.name).second && unique;
       v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train, multibody_train");
@@ -472,6 +477,8 @@ struct CaseConfig {
             "with bridge.integrator.method sdirk, simulation.macro_step must be a multiple of bridge.integrator.max_step (the fixed step; with a track the girders use track.integrator)");
     v.check(!catenary || fixedStepFits(catenary->integrator), "catenary",
             "with catenary.integrator.method sdirk, simulation.macro_step must be a multiple of catenary.integrator.max_step (the fixed step)");
+    v.check(!power_supply || power_supply->interval == 0.0 || (multiple(power_supply->interval, H) && multiple(checkpoint.segment, power_supply->interval)), "power_supply",
+            "power_supply.interval must be a multiple of simulation.macro_step, and checkpoint.segment a multiple of it");
     v.check(!longitudinal_train || multiple(H, longitudinal_train->time_step), "longitudinal_train",
             "simulation.macro_step must be a multiple of longitudinal_train.time_step");
     bool pantograph_steps = true;
