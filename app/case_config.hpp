@@ -1,6 +1,7 @@
 #pragma once
 // The whole case file: one struct per top-level section, each with its schema (core/schema.hpp).
 // The application is the composition root: it is the only place that knows every subsystem.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
+#include "coupling/fsi/fsi_config.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "coupling/wheel_rail/vehicle_contact.hpp"
@@ -218,6 +220,7 @@ struct CaseConfig {
   std::optional<vehicle::VehicleConfig> vehicle;
   std::optional<train::MultibodyTrainConfig> multibody_train;
   std::optional<wheel_rail::VehicleContactConfig> wheel_rail;
+  std::optional<coupling::fsi::FsiConfig> fsi;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -242,11 +245,15 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
+    v.optionalSection("fsi", fsi, {"", "Fluid-structure co-simulation of the vehicle's cars with a fluid side (replayed force history or reduced-order model), explicit or implicit coupling (docs/fsi.md); needs vehicle on rigid track"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
     v.check(track.has_value() || bridge.has_value() == train.has_value(), "bridge", "bridge and train come together (the train's axle loads run on the bridge)");
     v.check(!earthquake || bridge.has_value(), "earthquake", "the earthquake excites the viaduct: needs bridge");
+    v.check(!fsi || (vehicle.has_value() && !track.has_value()), "fsi", "the fluid-structure coupling drives the vehicle's cars on rigid track: needs vehicle and no track");
+    v.check(!fsi || std::none_of(pantographs.begin(), pantographs.end(), [](const auto& p) { return p.car >= 0; }), "fsi",
+            "the fluid-structure coupling and pantographs on the cars both write the cars' attached loads: not together yet");
     v.check(!sprung_masses || track.has_value(), "sprung_masses", "the sprung masses run on the track's rails: needs track");
     if (track) {
       const int loads = int(train.has_value()) + int(sprung_masses.has_value()) + int(vehicle.has_value()) + int(multibody_train.has_value());

@@ -273,6 +273,16 @@ class Run {
       results_->setAttribute("time_exchange_" + n + "_s", sch.exchangeSeconds()[i]);
     }
     results_->setAttribute("components", names);
+    if (const auto* f = sim_.fsiCoupling()) {
+      // Implicit fluid-structure iterations (coupling/fsi): totals over this process's run.
+      const auto& fs = f->statistics();
+      results_->setAttribute("fsi_windows", static_cast<double>(fs.windows));
+      results_->setAttribute("fsi_iterations", static_cast<double>(fs.iterations));
+      results_->setAttribute("fsi_unconverged_windows", static_cast<double>(fs.unconverged_windows));
+      if (fs.unconverged_windows > 0)
+        std::fprintf(stderr, "\nhstsim: warning: coupling %s: %lld coupling window(s) did not converge in %d iterations (first at t = %.6g s); accepted (fsi.coupling.on_max_iterations: warn)\n",
+                     f->name().c_str(), static_cast<long long>(fs.unconverged_windows), f->config().max_iterations, fs.first_unconverged_time);
+    }
     results_->flush();
     results_->close();
 
@@ -355,6 +365,8 @@ CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overri
   // case keeps them absolute, so a restart works from any folder.
   if (c.earthquake && !c.earthquake->motion.file.empty() && fs::path(c.earthquake->motion.file).is_relative())
     c.earthquake->motion.file = fs::absolute(file.parent_path() / c.earthquake->motion.file).lexically_normal().string();
+  if (c.fsi && !c.fsi->file.empty() && fs::path(c.fsi->file).is_relative())
+    c.fsi->file = fs::absolute(file.parent_path() / c.fsi->file).lexically_normal().string();
   if (c.wheel_rail)
     for (std::string* f : {&c.wheel_rail->wheel_profile, &c.wheel_rail->rail_profile})
       if (!f->empty() && fs::path(*f).is_relative()) *f = fs::absolute(file.parent_path() / *f).lexically_normal().string();

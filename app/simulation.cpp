@@ -7,7 +7,9 @@
 #include <optional>
 
 #include "hstsim/core/error.hpp"
+#include "coupling/fsi/replay_aerodynamics.hpp"
 #include "hstsim/io/accelerogram_reader.hpp"
+#include "hstsim/io/force_history_reader.hpp"
 
 namespace hstsim::app {
 
@@ -152,6 +154,41 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     longitudinal_train_ = std::make_unique<train::LongitudinalTrain>("longitudinal_train", *config_.longitudinal_train);
     scheduler_.add(*longitudinal_train_);
   }
+  if (config_.fsi) {
+    // Fluid-structure co-simulation (coupling/fsi, docs/fsi.md): the fluid side is owned by the
+    // coupling's window loop, not by the scheduler. Added last, so that it is the last coupling
+    // writing the cars' inputs before they advance (implicit iterations re-run the cars' advance).
+    namespace fsi = coupling::fsi;
+    const fsi::FsiConfig& fc = *config_.fsi;
+    const int cars = static_cast<int>(vehicle_->carCount());
+    const io::ForceHistoryFile file = io::readForceHistory(fc.file, cars);
+    const StepPlan plan = stepPlan(config_);
+    const double t0 = config_.simulation.start_time, t_end = scheduler_.timeAt(plan.total);
+    if (file.time.front() > t0)
+      throw InputError(file.whereFirst() + ": fsi.file: the force history starts at t = " + std::to_string(file.time.front()) +
+                       " s, after the run's start t = " + std::to_string(t0) + " s: it must cover the run's time span");
+    if (file.time.back() < t_end)
+      throw InputError(file.whereLast() + ": fsi.file: the force history ends at t = " + std::to_string(file.time.back()) +
+                       " s, before the run's end t = " + std::to_string(t_end) + " s: it must cover the run's time span");
+    fsi::ForceHistory history;
+    history.time = file.time;
+    history.loads = file.loads;
+    history.vertices = cars;
+    history.source = fc.file;
+    if (fc.fluid == fsi::FluidKind::kReplay) {
+      fluid_ = std::make_unique<fsi::ReplayAerodynamics>(std::move(history));
+    } else {
+      fsi::ReducedOrderParameters p;
+      p.time_constant = fc.reduced_order.time_constant;
+      for (std::size_t j = 0; j < 6; ++j) p.damping[j] = fc.reduced_order.damping[j], p.stiffness[j] = fc.reduced_order.stiffness[j];
+      fluid_ = std::make_unique<fsi::ReducedOrderAerodynamics>(std::move(history), p);
+    }
+    std::vector<vehicle::Car*> cv;
+    for (std::size_t i = 0; i < vehicle_->carCount(); ++i) cv.push_back(&vehicle_->car(i));
+    cars_aero_ = std::make_unique<fsi::CarsAeroInterface>(cv, std::array<double, 3>{fc.reference_point[0], fc.reference_point[1], fc.reference_point[2]});
+    fsi_ = std::make_unique<fsi::FluidStructureCoupling>("fsi", fc.coupling, t0, config_.simulation.macro_step, *vehicle_, *cars_aero_, *fluid_);
+    scheduler_.add(*fsi_);
+  }
 }
 
 void Simulation::initialize() {
@@ -162,12 +199,33 @@ void Simulation::initialize() {
 void Simulation::declareOutputs(OutputRecorder& out) {
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
+  if (fsi_) {
+    std::vector<std::string> cols;
+    for (std::size_t i = 0; i < vehicle_->carCount(); ++i)
+      for (const char* j : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) cols.push_back("car_" + std::to_string(i) + "_" + j);
+    fsi_loads_series_ = out.declare({"fsi/fluid_loads", "N", "The fluid side's newest loads per car (N; moments N*m) about the reference point, car track frame", cols});
+    fsi_handed_series_ = out.declare({"fsi/applied_loads", "N", "The loads handed to the cars for the current window (prediction or iterate; N, moments N*m)", cols});
+    fsi_iterations_series_ = out.declare({"fsi/iterations", "-", "Coupling iterations of the newest window (implicit; 0 explicit) and its relative load residual", {"iterations", "residual"}});
+    fsi_row_.assign(cols.size(), 0.0);
+  }
 }
 
 void Simulation::recordOutputs(OutputRecorder& out) {
   const std::array<double, 1> t{scheduler_.time()};
   out.record(time_series_, t);
   for (Component* c : scheduler_.components()) c->recordOutputs(out);
+  if (fsi_) {
+    const Vector& f = fsi_->fluidLoads();
+    const Vector& h = fsi_->handedLoads();
+    for (std::size_t j = 0; j < fsi_row_.size(); ++j) fsi_row_[j] = f[static_cast<Index>(j)];
+    out.record(fsi_loads_series_, fsi_row_);
+    for (std::size_t j = 0; j < fsi_row_.size(); ++j) fsi_row_[j] = h[static_cast<Index>(j)];
+    out.record(fsi_handed_series_, fsi_row_);
+    const bool implicit = fsi_->config().scheme == coupling::fsi::FsiScheme::kImplicit;
+    const std::array<double, 2> it{implicit ? static_cast<double>(fsi_->statistics().last_iterations) : 0.0,
+                                   implicit ? fsi_->statistics().last_residual : 0.0};
+    out.record(fsi_iterations_series_, it);
+  }
 }
 
 IntegratorStatistics Simulation::statistics() const {

@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "app/case_config.hpp"
+#include "coupling/fsi/cars_interface.hpp"
+#include "coupling/fsi/fsi_coupling.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
@@ -34,6 +36,7 @@ class Simulation {
   const bridge::Viaduct* bridge() const { return bridge_.get(); }
   const catenary::Catenary* catenary() const { return catenary_.get(); }
   const std::vector<std::unique_ptr<pantograph::Pantograph>>& pantographs() const { return pantographs_; }
+  const coupling::fsi::FluidStructureCoupling* fsiCoupling() const { return fsi_.get(); }
   const vehicle::Vehicle* vehicle() const { return vehicle_.get(); }
   const train::MultibodyTrain* multibodyTrain() const { return multibody_train_.get(); }
   const coupling::TrackAssembly* track() const { return track_.get(); }
@@ -62,6 +65,12 @@ class Simulation {
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;
+  // Fluid-structure co-simulation of the vehicle's cars (fsi section; coupling/fsi).
+  std::unique_ptr<coupling::fsi::AerodynamicSolver> fluid_;
+  std::unique_ptr<coupling::fsi::CarsAeroInterface> cars_aero_;
+  std::unique_ptr<coupling::fsi::FluidStructureCoupling> fsi_;
+  int fsi_loads_series_ = -1, fsi_handed_series_ = -1, fsi_iterations_series_ = -1;
+  std::vector<double> fsi_row_;
   std::unique_ptr<train::MultibodyTrain> multibody_train_;
   Scheduler scheduler_;
   int time_series_ = -1;

@@ -33,3 +33,9 @@ set_target_properties(bench_train_multibody PROPERTIES RUNTIME_OUTPUT_DIRECTORY 
 add_executable(bench_track_substructure_kernels track_substructure_kernels.cpp)
 target_link_libraries(bench_track_substructure_kernels PRIVATE hstsim_subsystems hstsim_project_options)
 set_target_properties(bench_track_substructure_kernels PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The relaxation-factor study on the split two-mass oscillator (accuracy, stability range,
+# implicit iterations): the tables of docs/validation.md "Fluid-structure co-simulation".
+add_executable(bench_fsi_relaxation_study fsi_relaxation_study.cpp)
+target_link_libraries(bench_fsi_relaxation_study PRIVATE hstsim_coupling hstsim_project_options)
+set_target_properties(bench_fsi_relaxation_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
