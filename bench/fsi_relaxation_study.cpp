@@ -106,7 +106,7 @@ int main() {
 
   // 1. Accuracy: default split oscillator (m1 = 1, k1 = 1, m2 = 0.5, k2 = 0.5, c2 = 0.1, kc = 2), 5 s.
   const SplitOscillatorParameters p;
-  std::printf("### Accuracy (max |x1 - x1_exact| over 5 s; order = log2 of successive ratios)\n\n");
+  std::printf("#### Accuracy (max |x1 - x1_exact| over 5 s; order = log2 of successive ratios)\n\n");
   std::printf("| structure uses the load | lambda | h = 0.02 | h = 0.01 | h = 0.005 | order 0.02/0.01 | order 0.01/0.005 |\n|---|---|---|---|---|---|---|\n");
   for (int ai = 0; ai < 2; ++ai)
     for (double l : lambdas) {
@@ -115,7 +115,7 @@ int main() {
     }
 
   // 2. Stability: undamped (c2 = 0), mass ratio m2/m1 varied, kc = 2 k1; critical h·ω_max.
-  std::printf("\n### Stability range of the explicit scheme (largest stable h * omega_max by the spectral radius of the one-window map; k1 = k2 = 1, kc = 2, fluid damping 5 %% of critical)\n\n");
+  std::printf("\n#### Stability range of the explicit scheme (largest stable h * omega_max by the spectral radius of the one-window map; k1 = k2 = 1, kc = 2, fluid damping 5 %% of critical)\n\n");
   std::printf("| m2/m1 | omega_max (rad/s) |");
   for (int ai = 0; ai < 2; ++ai)
     for (double l : lambdas) std::printf(" %s, lambda %.1f |", names[ai], l);
@@ -136,8 +136,8 @@ int main() {
   SplitOscillatorParameters s;
   s.m2 = 10.0, s.kc = 100.0;
   const double h = 0.3;
-  std::printf("\n### Implicit iterations (m2 = 10 m1, kc = 100 N/m, h = 0.3 s, trapezoidal both sides, tolerance 1e-10, 40 windows)\n\n");
-  std::printf("| relaxation | mean iterations per window | max |x1 - x1_trapezoidal monolithic| |\n|---|---|---|\n");
+  std::printf("\n#### Implicit iterations (m2 = 10 m1, kc = 100 N/m, h = 0.3 s, trapezoidal both sides, tolerance 1e-10, 40 windows)\n\n");
+  std::printf("| relaxation | mean iterations per window | max abs(x1 - x1 of the monolithic trapezoidal rule) |\n|---|---|---|\n");
   struct R {
     const char* name;
     FsiRelaxation r;

@@ -9,7 +9,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <hdf5.h>
 
 #include "hstsim/io/results_file.hpp"
 #include "support/cli_run.hpp"
@@ -120,4 +124,62 @@ TEST(FsiCli, AForceHistoryThatDoesNotCoverTheRunIsBadInput) {
   const auto bad = runHstsim("run " + kCase + " -q --set fsi.file='" + late_csv.string() + "' -o '" + dir.string() + "'");
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("late.csv:3:7: expected a number in column 3, got '1e3x'"), std::string::npos) << bad.err;
+}
+
+namespace {
+// Writes datasets of doubles (rank 1 for cols == 0, else rows x cols) into a new HDF5 file.
+void writeH5(const fs::path& file, const std::vector<std::pair<std::string, std::pair<std::vector<double>, hsize_t>>>& sets) {
+  const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  for (const auto& [name, data] : sets) {
+    const auto& [v, cols] = data;
+    const hsize_t dims[2] = {cols ? v.size() / cols : v.size(), cols};
+    const hid_t s = H5Screate_simple(cols ? 2 : 1, dims, nullptr);
+    const hid_t d = H5Dcreate2(f, name.c_str(), H5T_NATIVE_DOUBLE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Dclose(d);
+    H5Sclose(s);
+  }
+  H5Fclose(f);
+}
+}  // namespace
+
+TEST(FsiCli, AnHdf5HistoryGivesTheCsvRunBitwise) {
+  // The synthetic CSV's numbers (printed with %.17g: exact doubles) written as /time and /car_0:
+  // the same loads, so every dataset of the run is the same.
+  std::ifstream in(std::string(HSTSIM_SOURCE_DIR) + "/cases/crosswind/fsi_crosswind_forces.csv");
+  std::vector<double> t, loads;
+  std::string line;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    std::stringstream ss(line);
+    std::string cell;
+    for (int c = 0; std::getline(ss, cell, ','); ++c) (c == 0 ? t : loads).push_back(std::stod(cell));
+  }
+  ASSERT_EQ(loads.size(), 6 * t.size());
+  const fs::path h5 = scratch("forces.h5");
+  writeH5(h5, {{"/time", {t, 0}}, {"/car_0", {loads, 6}}});
+  const std::string common = " -q --threads 1 --set simulation.duration=0.8";
+  const fs::path a = scratch("csv_run"), b = scratch("h5_run");
+  ASSERT_EQ(runHstsim("run " + kCase + common + " -o '" + a.string() + "'").code, 0);
+  const auto r = runHstsim("run " + kCase + common + " --set fsi.file='" + h5.string() + "' -o '" + b.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expectIdenticalResults(a / "results.h5", b / "results.h5");
+  // Without /car_0: the file and the dataset.
+  const fs::path bad = scratch("no_car.h5");
+  writeH5(bad, {{"/time", {t, 0}}});
+  const auto e = runHstsim("run " + kCase + common + " --set fsi.file='" + bad.string() + "' -o '" + scratch("bad_h5").string() + "'");
+  EXPECT_EQ(e.code, 1);
+  EXPECT_NE(e.err.find("no_car.h5: dataset /car_0: missing"), std::string::npos) << e.err;
+  // Too short: file + dataset /time.
+  const fs::path shortfile = scratch("short.h5");
+  writeH5(shortfile, {{"/time", {{0.0, 0.5}, 0}}, {"/car_0", {std::vector<double>(12, 0.0), 6}}});
+  const auto s = runHstsim("run " + kCase + common + " --set fsi.file='" + shortfile.string() + "' -o '" + scratch("short_h5").string() + "'");
+  EXPECT_EQ(s.code, 1);
+  EXPECT_NE(s.err.find("short.h5: dataset /time (last sample): fsi.file: the force history ends at t = 0.5"), std::string::npos) << s.err;
 }
