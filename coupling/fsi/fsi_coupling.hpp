@@ -23,7 +23,7 @@
 //    scheduler's own advance repeats that iterate bit for bit; the fluid keeps its end state.
 //    The Scheduler is unchanged: the sub-loop lives here.
 //
-// Restrictions (checked): the coupling must be the last coupling writing the structure's inputs
+// Requirements (the caller's, not checked here): the coupling must be the last coupling writing the structure's inputs
 // (Simulation adds it last), so that every iterate sees the same other inputs as the scheduler's
 // pass; the structure component's saveState/loadState + beginSegment must reproduce an advance
 // bit for bit (the checkpoint contract). Adaptive integrators are restarted at every window

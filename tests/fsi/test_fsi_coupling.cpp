@@ -222,11 +222,10 @@ TEST(FsiReplay, ReplayedForcesReproduceTheDirectRunBitwise) {
 }
 
 TEST(FsiReducedOrder, AdmittanceFilterAndDampingMatchTheirClosedForms) {
-  // τ ḟ + f = F − c u̇ − k u with constant F and a body at rest: f(t) = F (1 − e^{−t/τ}) from f(0)
-  // = 0... the model starts in the quasi-steady state of its initial load, so a step in F at
-  // t = 0⁺ is a history with F = 0 at t = 0 and F0 from the first sample on; here: a ramp-free
-  // check with a body moving at constant velocity w: f → F − c w − k (u0 + w t) + k w τ (the
-  // filter's lag τ on the ramp), exactly (the window integration is exact for inputs linear in t).
+  // τ ḟ + f = F − c u̇ − k u with a constant quasi-steady load F and the body moving at constant
+  // velocity w (u = w t): the model starts in the quasi-steady state of its initial load,
+  // f(0) = F − c w, and lags the ramp −k w t by τ: f = F − c w − k w t + k w τ (1 − e^{−t/τ}),
+  // reproduced exactly by the window integration (exact for inputs linear in t).
   ForceHistory hist;
   hist.vertices = 1;
   hist.time = {0.0, 10.0};
