@@ -13,6 +13,7 @@
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
 #include "coupling/aero_car/aero_loads_on_cars.hpp"
+#include "coupling/fsi/fsi_config.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "coupling/wheel_rail/vehicle_contact.hpp"
@@ -249,6 +250,7 @@ struct CaseConfig {
   std::optional<wind::WindConfig> wind;
   std::optional<coupling::AerodynamicsConfig> aerodynamics;
   std::optional<power_supply::PowerSupplyConfig> power_supply;
+  std::optional<coupling::fsi::FsiConfig> fsi;
   CouplingsConfig couplings;
   CurrentCollectionEvaluation current_collection;
   RunningEvaluation running_evaluation;
@@ -278,11 +280,17 @@ struct CaseConfig {
                       {"", "Quasi-steady aerodynamic loads on the cars from the wind (coefficient tables per car position, coupling/aero_car); needs wind and vehicle or multibody_train"});
     v.optionalSection("power_supply", power_supply,
                       {"", "2x25 kV autotransformer traction power network along the line, solved at every macro step with the trains as loads (prescribed trains in power_supply.trains)"});
+    v.optionalSection("fsi", fsi, {"", "Fluid-structure co-simulation of the vehicle's cars with a fluid side (replayed force history or reduced-order model), explicit or implicit coupling (docs/fsi.md); needs vehicle on rigid track"});
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
     v.check(track.has_value() || bridge.has_value() == train.has_value(), "bridge", "bridge and train come together (the train's axle loads run on the bridge)");
     v.check(!earthquake || bridge.has_value(), "earthquake", "the earthquake excites the viaduct: needs bridge");
+    v.check(!fsi || (vehicle.has_value() && !track.has_value()), "fsi", "the fluid-structure coupling drives the vehicle's cars on rigid track: needs vehicle and no track");
+    v.check(!(fsi && aerodynamics), "fsi",
+            "fsi and aerodynamics both load the cars' carbodies (the fluid side's loads, the quasi-steady loads): give one of them");
+    v.check(!fsi || std::none_of(pantographs.begin(), pantographs.end(), [](const auto& p) { return p.car >= 0; }), "fsi",
+            "the fluid-structure coupling and pantographs on the cars both write the cars' attached loads: not together yet");
     v.check(!sprung_masses || track.has_value(), "sprung_masses", "the sprung masses run on the track's rails: needs track");
     if (track) {
       const int loads = int(train.has_value()) + int(sprung_masses.has_value()) + int(vehicle.has_value()) + int(multibody_train.has_value());
