@@ -179,7 +179,9 @@ TEST(AerodynamicLoads, TransferredLoadGivesTheSameCarbodyAccelerationsAsThePoint
   for (std::size_t k = c; k < c + 6; ++k) {
     EXPECT_NEAR(aa[k], ab[k], 1e-12 * (std::abs(aa[k]) + 1e-3)) << k;
     // The carbody's longitudinal DOF is held at the car's speed (vehicle README): a_x = 0.
-    if (k > c) EXPECT_GT(std::abs(aa[k]), 1e-4) << "the load must move the carbody in every other direction (" << k << ")";
+    if (k > c) {
+      EXPECT_GT(std::abs(aa[k]), 1e-4) << "the load must move the carbody in every other direction (" << k << ")";
+    }
   }
 }
 

@@ -886,6 +886,8 @@ TEST(Cli, CarUnderCrosswindRestartsBitwiseAndReportsTheCrosswindCriterion) {
   EXPECT_EQ(cw["limit"].get<double>(), 0.9);
   // 25 m/s from the left at 350 km/h, ramped in over 0.3 s: the windward wheels unload.
   EXPECT_GT(cw["windward_mean_unloading_max"].get<double>(), 0.2);
+}
+
 TEST(Cli, PowerSupplyEn50641LikeRegressionAndRestart) {
   // cases/power_supply/en50641_like.yaml is a REGRESSION, not an oracle (the standard's
   // reference results were not available): the values below were produced by this code when the
