@@ -43,6 +43,23 @@ LongitudinalTrainModel::LongitudinalTrainModel(const LongitudinalTrainConfig& co
                        std::to_string(type_of_.size()) + " cars, 0 = lead)");
     programmes_[static_cast<std::size_t>(f.car)].push_back(k);
   }
+  for (std::size_t i = 0; i < type_of_.size(); ++i) {
+    total_mass_ += carType(i).mass;
+    if (config_.traction)
+      for (int a = 0; a < carType(i).motored_axles; ++a) axle_car_.push_back(i);
+  }
+  if (config_.traction) {
+    const traction::TractionConfig& tr = *config_.traction;
+    if (config_.integrator != CarIntegrator::kRk4) throw InputError("longitudinal_train.integrator: traction needs integrator: rk4");
+    if (axle_car_.empty()) throw InputError("longitudinal_train.traction: no car of the formation has motored axles");
+    for (const traction::PantographPlace& p : tr.electrical.pantographs)
+      if (p.car < 0 || static_cast<std::size_t>(p.car) >= type_of_.size())
+        throw InputError("longitudinal_train.traction.electrical.pantographs: car " + std::to_string(p.car) + " does not exist");
+    // Jerk limit as a rate of the notch: one notch is F_max(0)/M of acceleration (traction) or
+    // the service deceleration (braking); the larger gives the slower rate.
+    const double per_notch = std::max(tr.tractive_effort.at(0.0) / total_mass_, tr.brake.service_deceleration);
+    notch_rate_ = tr.driver.jerk_limit / per_notch;
+  }
   if (config.partitions < 1 || static_cast<std::size_t>(config.partitions) > type_of_.size())
     throw InputError("longitudinal_train.partitions: must be between 1 and the number of cars (" + std::to_string(type_of_.size()) + ")");
 }
@@ -67,6 +84,7 @@ LongitudinalTrainState LongitudinalTrainModel::initialState() const {
   s.start_stroke_rate.resize(m);
   s.x[0] = config_.lead_chainage;
   for (std::size_t i = 1; i < n; ++i) s.x[i] = s.x[i - 1] - spacing_[i - 1];
+  if (config_.integrator == CarIntegrator::kRk4) s.a.assign(n, 0.0);
   // Consistent start: accelerations and stroke rates of the initial state.
   for (std::size_t i = 0; i < n; ++i) {
     const double front = i > 0 ? -pairForce(i - 1, s.x[i - 1], s.v[i - 1], s.x[i], s.v[i], s.stroke[i - 1]) : 0.0;
@@ -74,7 +92,39 @@ LongitudinalTrainState LongitudinalTrainModel::initialState() const {
     s.a[i] = acceleration(i, 0.0, s.x[i], s.v[i], front, rear);
   }
   for (std::size_t e = 0; e < m; ++e) s.stroke_rate[e] = strokeRate(e, s.x[e], s.x[e + 1], s.stroke[e]);
+  if (config_.integrator == CarIntegrator::kRk4) {
+    const std::size_t size = driveOffset(axleCount());
+    s.y.assign(size, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      s.y[i] = s.x[i];
+      s.y[n + i] = s.v[i];
+    }
+    s.k1.assign(size, 0.0);
+    s.k2.assign(size, 0.0);
+    s.k3.assign(size, 0.0);
+    s.k4.assign(size, 0.0);
+    s.ytmp.assign(size, 0.0);
+    if (config_.traction) {
+      const traction::ElectricalConfig& e = config_.traction->electrical;
+      s.y[globalOffset() + kDcEnergy] = 0.5 * e.dc_capacitance * e.dc_voltage * e.dc_voltage;
+      for (std::size_t a = 0; a < axleCount(); ++a)
+        traction::driveInitialState(config_.traction->drive, config_.initial_speed, &s.y[driveOffset(a)]);
+      const std::size_t k = e.pantographs.size();
+      s.supply_voltage.assign(k, e.nominal_voltage);
+      s.supply_memory.assign(k, e.nominal_voltage);
+      s.collecting.assign(k, 1.0);
+    }
+    derivative(s, 0.0, s.y.data(), s.k1.data(), nullptr);
+    for (std::size_t i = 0; i < n; ++i) s.a[i] = s.k1[n + i];
+  }
   return s;
+}
+
+double LongitudinalTrainModel::resistance(std::size_t car, double v) const {
+  const LongitudinalCarType& c = carType(car);
+  const double speed = std::abs(v);
+  if (speed == 0.0) return 0.0;
+  return std::copysign(c.resistance_a + c.resistance_b * speed + c.resistance_c * speed * speed, v);
 }
 
 double LongitudinalTrainModel::externalForce(std::size_t car, double t, double x, double v) const {
@@ -117,7 +167,9 @@ double LongitudinalTrainModel::endForce(const LongitudinalTrainState& s, std::si
 }
 
 void LongitudinalTrainModel::step(LongitudinalTrainState& s, double h) const {
-  if (config_.integrator == CarIntegrator::kExplicit)
+  if (config_.integrator == CarIntegrator::kRk4)
+    stepRk4(s, h);
+  else if (config_.integrator == CarIntegrator::kExplicit)
     stepExplicit(s, h);
   else
     stepImplicit(s, h);
@@ -266,6 +318,233 @@ void LongitudinalTrainModel::stepImplicit(LongitudinalTrainState& s, double h) c
     }
     ++s.sweeps;
     if (change <= 1e-10) break;
+  }
+}
+
+}  // namespace hstsim::train
+
+namespace hstsim::train {
+
+// ---------------------------------------------------------------------------------------------
+// integrator rk4: the whole train, its car ends and (with traction) its drives as one ODE.
+
+void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double t, const double* y, double* dy,
+                                        TractionSnapshot* snap) const {
+  const std::size_t n = carCount(), m = endCount(), g = globalOffset();
+  const double* x = y;
+  const double* v = y + n;
+  const double* stroke = y + 2 * n;
+  std::fill(dy, dy + driveOffset(axleCount()), 0.0);
+  double* acc = dy + n;  // forces first, divided by the masses at the end
+  for (std::size_t i = 0; i < n; ++i) {
+    dy[i] = v[i];
+    const LongitudinalCarType& c = carType(i);
+    double f = 0.0;
+    for (std::size_t k : programmes_[i]) f += config_.forces[k].at(t);
+    const double r = resistance(i, v[i]);
+    const double grade = alignment_.vertical(x[i]).grade;
+    const double fg = c.mass * kGravity * grade / std::sqrt(1.0 + grade * grade);
+    acc[i] = f - r - fg;
+    dy[g + kWorkResistance] += r * v[i];
+    dy[g + kWorkGrade] += fg * v[i];
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    const double f = pairForce(e, x[e], v[e], x[e + 1], v[e + 1], stroke[e]);
+    acc[e] += f;
+    acc[e + 1] -= f;
+    dy[2 * n + e] = strokeRate(e, x[e], x[e + 1], stroke[e]);
+    dy[g + kWorkEnds] -= f * (v[e] - v[e + 1]);
+  }
+  if (config_.traction) {
+    const traction::TractionConfig& tr = *config_.traction;
+    const traction::ElectricalConfig& el = tr.electrical;
+    const traction::DriveConfig& dc = tr.drive;
+    // Driver.
+    const bool emergency = t >= tr.driver.emergency_time;
+    double target = 0.0;
+    switch (tr.driver.mode) {
+      case traction::DriverMode::kNotchTime: target = tr.driver.programme(t); break;
+      case traction::DriverMode::kNotchChainage: target = tr.driver.programme(x[0]); break;
+      case traction::DriverMode::kTargetSpeed:
+        target = std::clamp(tr.driver.speed_gain * (tr.driver.programme(t) - v[0]), -1.0, 1.0);
+        break;
+    }
+    const double notch = y[g + kNotch];
+    dy[g + kNotch] = std::clamp((target - notch) / 0.1, -notch_rate_, notch_rate_);
+    // Supply: the lowest (traction) / highest (regeneration) remembered voltage of the
+    // collecting pantographs; without collection the DC link carries traction until it is
+    // drawn down to its minimum voltage, and nothing can be regenerated.
+    bool any = false;
+    double u_low = 0.0, u_high = 0.0;
+    for (std::size_t k = 0; k < s.collecting.size(); ++k) {
+      if (s.collecting[k] == 0.0) continue;
+      u_low = any ? std::min(u_low, s.supply_memory[k]) : s.supply_memory[k];
+      u_high = any ? std::max(u_high, s.supply_memory[k]) : s.supply_memory[k];
+      any = true;
+    }
+    const double e_min = 0.5 * el.dc_capacitance * el.dc_min_voltage * el.dc_min_voltage;
+    const bool dc_on = any || y[g + kDcEnergy] > e_min;
+    const double f_trac = any ? el.traction_limit.at(u_low) : (dc_on ? 1.0 : 0.0);
+    const double f_regen = any ? el.regeneration_limit.at(u_high) : 0.0;
+    const double speed = std::abs(v[0]);
+    const double axles = static_cast<double>(axleCount());
+    double torque = 0.0, e_cmd = 0.0, demand = 0.0;
+    if (emergency) {
+      demand = tr.brake.emergency_deceleration * total_mass_;
+    } else if (notch >= 0.0) {
+      const double f = notch * tr.tractive_effort.at(speed) * f_trac;
+      torque = f / axles * dc.wheel_radius / (dc.gear_ratio * dc.gear_efficiency);
+    } else {
+      const double b = -notch * tr.brake.service_deceleration * total_mass_;
+      const double fade = std::clamp((speed - tr.brake.electric_fade_end) / (tr.brake.electric_fade_start - tr.brake.electric_fade_end), 0.0, 1.0);
+      e_cmd = std::min(b, tr.electric_brake.at(speed) * fade * f_regen);
+      demand = b - e_cmd;
+      torque = -e_cmd / axles * dc.wheel_radius * dc.gear_efficiency / dc.gear_ratio;
+    }
+    const double pn = y[g + kPneumatic];
+    dy[g + kPneumatic] = (demand - pn) / tr.brake.pneumatic_time_constant;
+    double pn_total = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double f = -pn * carType(i).mass / total_mass_ * std::clamp(v[i] / tr.brake.stop_speed, -1.0, 1.0);
+      acc[i] += f;
+      pn_total += f;
+      dy[g + kWorkPneumatic] -= f * v[i];
+    }
+    // Drives.
+    double wheel_power = 0.0, effort = 0.0;
+    for (std::size_t a = 0; a < axleCount(); ++a) {
+      const std::size_t i = axle_car_[a];
+      const LongitudinalCarType& c = carType(i);
+      traction::DriveInputs in;
+      in.speed = v[i];
+      in.normal_load = c.mass * kGravity / (2.0 * c.axles);
+      in.mu_max = tr.adhesion.scaleAt(x[i]) * traction::curtiusKniffler(v[i]);
+      in.torque_command = torque;
+      traction::DriveOutputs o;
+      traction::driveDerivative(dc, tr.adhesion, y + driveOffset(a), in, dy + driveOffset(a), o);
+      acc[i] += o.force;
+      effort += o.force;
+      wheel_power += o.force * v[i];
+      dy[g + kWorkAirgap] += o.airgap_power;
+      dy[g + kWorkElectric] += o.electrical_power;
+      dy[g + kLossGear] += o.gear_loss;
+      dy[g + kLossCoupling] += o.coupling_loss;
+      dy[g + kLossAxle] += o.axle_loss;
+      dy[g + kLossSlip] += o.slip_loss;
+      if (snap) {
+        snap->axles[a] = o;
+        snap->torque_command[a] = torque;
+      }
+    }
+    dy[g + kWorkWheel] = wheel_power;
+    const double p_panto = dc_on ? (wheel_power >= 0.0 ? wheel_power / el.efficiency : wheel_power * el.efficiency) + el.auxiliary_power : 0.0;
+    if (any) {
+      dy[g + kEnergyPantograph] = p_panto;
+    } else if (y[g + kDcEnergy] > e_min) {
+      dy[g + kDcEnergy] = -std::max(p_panto, 0.0);  // the DC link feeds the inverters and the auxiliaries
+    }
+    if (snap) {
+      snap->tractive_effort = effort;
+      snap->wheel_power = wheel_power;
+      snap->pantograph_power = any ? p_panto : 0.0;
+      snap->pneumatic_force = pn_total;
+      snap->electric_command = e_cmd;
+      snap->notch = notch;
+      snap->traction_factor = f_trac;
+      snap->regeneration_factor = f_regen;
+      snap->dc_link_on = dc_on;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const LongitudinalCarType& c = carType(i);
+    acc[i] /= c.mass * (1.0 + c.rotating_mass_factor);
+  }
+}
+
+void LongitudinalTrainModel::stepRk4(LongitudinalTrainState& s, double h) const {
+  const std::size_t size = s.y.size();
+  const double t = s.time;
+  auto stage = [&](const std::vector<double>& k, double c) {
+    for (std::size_t j = 0; j < size; ++j) s.ytmp[j] = s.y[j] + c * h * k[j];
+  };
+  derivative(s, t, s.y.data(), s.k1.data(), nullptr);
+  stage(s.k1, 0.5);
+  derivative(s, t + 0.5 * h, s.ytmp.data(), s.k2.data(), nullptr);
+  stage(s.k2, 0.5);
+  derivative(s, t + 0.5 * h, s.ytmp.data(), s.k3.data(), nullptr);
+  stage(s.k3, 1.0);
+  derivative(s, t + h, s.ytmp.data(), s.k4.data(), nullptr);
+  for (std::size_t j = 0; j < size; ++j) s.y[j] += h / 6.0 * (s.k1[j] + 2.0 * s.k2[j] + 2.0 * s.k3[j] + s.k4[j]);
+  for (std::size_t a = 0; a < axleCount(); ++a) traction::driveClamp(&s.y[driveOffset(a)]);
+  const std::size_t n = carCount(), m = endCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    s.x[i] = s.y[i];
+    s.v[i] = s.y[n + i];
+    s.a[i] = s.k4[n + i];  // at the step end's stage (outputs only)
+  }
+  for (std::size_t e = 0; e < m; ++e) {
+    s.stroke[e] = s.y[2 * n + e];
+    s.stroke_rate[e] = s.k4[2 * n + e];
+  }
+}
+
+TractionSnapshot LongitudinalTrainModel::makeSnapshot() const {
+  TractionSnapshot snap;
+  snap.axles.resize(axleCount());
+  snap.torque_command.resize(axleCount());
+  return snap;
+}
+
+void LongitudinalTrainModel::evaluate(LongitudinalTrainState& s, TractionSnapshot& snap) const {
+  derivative(s, s.time, s.y.data(), s.ytmp.data(), &snap);  // ytmp: stage scratch, free between steps
+}
+
+double LongitudinalTrainModel::mechanicalEnergy(const LongitudinalTrainState& s) const {
+  const std::size_t n = carCount();
+  double e = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const LongitudinalCarType& c = carType(i);
+    e += 0.5 * c.mass * (1.0 + c.rotating_mass_factor) * s.y[n + i] * s.y[n + i];
+  }
+  if (config_.traction)
+    for (std::size_t a = 0; a < axleCount(); ++a) e += traction::driveStoredEnergy(config_.traction->drive, &s.y[driveOffset(a)]);
+  return e;
+}
+
+double LongitudinalTrainModel::energyResidual(const LongitudinalTrainState& s, double e0) const {
+  const double* w = &s.y[globalOffset()];
+  return w[kWorkAirgap] - (mechanicalEnergy(s) - e0 + w[kWorkResistance] + w[kWorkGrade] + w[kLossGear] + w[kLossCoupling] +
+                           w[kLossAxle] + w[kLossSlip] + w[kWorkPneumatic] + w[kWorkEnds]);
+}
+
+std::size_t LongitudinalTrainModel::pantographCount() const {
+  return config_.traction ? config_.traction->electrical.pantographs.size() : 0;
+}
+
+double LongitudinalTrainModel::pantographChainage(const LongitudinalTrainState& s, std::size_t k) const {
+  const traction::PantographPlace& p = config_.traction->electrical.pantographs.at(k);
+  return s.x[static_cast<std::size_t>(p.car)] + p.offset;
+}
+
+double LongitudinalTrainModel::pantographPower(const LongitudinalTrainState& s, const TractionSnapshot& snap, std::size_t k) const {
+  if (!config_.traction || s.collecting.at(k) == 0.0) return 0.0;
+  std::size_t collecting = 0;
+  for (double c : s.collecting) collecting += c != 0.0;
+  return snap.pantograph_power / static_cast<double>(collecting);
+}
+
+void LongitudinalTrainModel::setSupplyVoltage(LongitudinalTrainState& s, std::size_t k, double volts) const {
+  s.supply_voltage.at(k) = volts;
+  s.supply_memory[k] = traction::playOperator(s.supply_memory[k], volts, config_.traction->electrical.hysteresis);
+}
+
+void LongitudinalTrainModel::setCollecting(LongitudinalTrainState& s, std::size_t k, bool on) const {
+  const bool was_any = std::any_of(s.collecting.begin(), s.collecting.end(), [](double c) { return c != 0.0; });
+  s.collecting.at(k) = on ? 1.0 : 0.0;
+  // Collection back: the 4QC recharges the DC link (taken as immediate at the exchange).
+  if (on && !was_any) {
+    const traction::ElectricalConfig& el = config_.traction->electrical;
+    s.y[globalOffset() + kDcEnergy] = 0.5 * el.dc_capacitance * el.dc_voltage * el.dc_voltage;
   }
 }
 

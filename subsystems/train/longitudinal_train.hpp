@@ -41,12 +41,18 @@
 
 #include "hstsim/core/schema.hpp"
 #include "subsystems/line/alignment.hpp"
+#include "subsystems/traction/traction_config.hpp"
 #include "subsystems/train/inter_car.hpp"
 
 namespace hstsim::train {
 
+enum class CarKind { kTrailer, kMotor };
+
 struct LongitudinalCarType {
   std::string name;
+  CarKind kind = CarKind::kTrailer;
+  int axles = 4;
+  int motored_axles = 0;               // axles with a traction drive (traction section), kind motor only
   double mass = 5.0e4;                 // kg
   double rotating_mass_factor = 0.0;   // -, equivalent inertia of wheelsets/motors as a share of the mass
   double length = 25.0;                // m, between the coupler planes (the car's share of the train length)
@@ -61,6 +67,11 @@ struct LongitudinalCarType {
     v.required("mass", mass, {"kg", "Car mass (carbody, bogies, wheelsets, payload)"}, s::positive());
     v.optional("rotating_mass_factor", rotating_mass_factor, {"-", "Equivalent mass of the rotating parts as a share of the mass"}, s::between(0.0, 1.0));
     v.required("length", length, {"m", "Length between the coupler planes"}, s::positive());
+    v.choice("kind", kind, {{"trailer", CarKind::kTrailer}, {"motor", CarKind::kMotor}}, {"-", "trailer or motor car"});
+    v.optional("axles", axles, {"-", "Axles of the car (its weight is shared equally)"}, s::atLeast(1));
+    v.optional("motored_axles", motored_axles, {"-", "Axles with a traction drive (longitudinal_train.traction)"}, s::atLeast(0));
+    v.check(kind == CarKind::kMotor || motored_axles == 0, "motored_axles", "a trailer car cannot carry traction motors (kind: trailer)");
+    v.check(motored_axles <= axles, "motored_axles", "cannot exceed axles");
     v.optional("resistance_a", resistance_a, {"N", "Davis running resistance, constant term"}, s::nonNegative());
     v.optional("resistance_b", resistance_b, {"N*s/m", "Davis running resistance, linear term"}, s::nonNegative());
     v.optional("resistance_c", resistance_c, {"N*s^2/m^2", "Davis running resistance, aerodynamic term"}, s::nonNegative());
@@ -120,7 +131,7 @@ void checkFormation(V& v, const std::vector<std::string>& formation, const std::
 }
 
 enum class TrainScheme { kCyclic, kMonolithic };
-enum class CarIntegrator { kExplicit, kImplicit };
+enum class CarIntegrator { kExplicit, kImplicit, kRk4 };
 
 struct LongitudinalTrainConfig {
   std::vector<LongitudinalCarType> car_types;
@@ -134,6 +145,7 @@ struct LongitudinalTrainConfig {
   double initial_speed = 0.0;           // m/s, all cars
   double lead_chainage = 0.0;           // m, lead car's centre at t = 0
   line::AlignmentConfig line;           // vertical profile for the grade force
+  std::optional<traction::TractionConfig> traction;  // drives on the motored axles, driver, brakes, electrical side
 
   template <class V>
   void visit(V& v) {
@@ -145,13 +157,25 @@ struct LongitudinalTrainConfig {
     v.list("forces", forces, {"", "Traction/braking force programmes"});
     v.choice("scheme", scheme, {{"cyclic", TrainScheme::kCyclic}, {"monolithic", TrainScheme::kMonolithic}},
              {"-", "cyclic: car by car in P partitions (seed 3.1); monolithic: all cars as one system"});
-    v.choice("integrator", integrator, {{"explicit", CarIntegrator::kExplicit}, {"implicit", CarIntegrator::kImplicit}},
-             {"-", "explicit: Zhai's two-step method; implicit: Newmark average acceleration, Newton per car"});
+    v.choice("integrator", integrator, {{"explicit", CarIntegrator::kExplicit}, {"implicit", CarIntegrator::kImplicit}, {"rk4", CarIntegrator::kRk4}},
+             {"-", "explicit: Zhai's two-step method; implicit: Newmark average acceleration, Newton per car; rk4: the whole train (and its drives) as one ODE, classical Runge-Kutta (needed by traction)"});
     v.optional("partitions", partitions, {"-", "Contiguous partitions advanced concurrently (cyclic)"}, s::atLeast(1));
     v.optional("time_step", time_step, {"s", "Integration step"}, s::Range{0.0, 1.0, true, false});
     v.optional("initial_speed", initial_speed, {"m/s", "Speed of all cars at t = 0"});
     v.optional("lead_chainage", lead_chainage, {"m", "Chainage of the lead car's centre at t = 0"});
     v.section("line", line, {"", "Line geometry (its vertical profile gives the grade force)"});
+    v.optionalSection("traction", traction, {"", "Traction drives on the motored axles, adhesion, driver, brake blending and the electrical interface"});
+    v.check(!traction || integrator == CarIntegrator::kRk4, "integrator", "traction needs integrator: rk4 (the drives are integrated with the cars as one ODE)");
+    v.check(integrator != CarIntegrator::kRk4 || partitions == 1, "partitions", "integrator rk4 integrates the whole train as one system: partitions must be 1");
+    if (traction) {
+      bool cars_exist = true;
+      for (const traction::PantographPlace& p : traction->electrical.pantographs) cars_exist = cars_exist && p.car < static_cast<int>(formation.size());
+      v.check(cars_exist, "traction", "a pantograph names a car beyond the formation (cars are 0 .. count-1 from the lead)");
+      bool motors = false;
+      for (const std::string& f : formation)
+        for (const LongitudinalCarType& t : car_types) motors = motors || (t.name == f && t.motored_axles > 0);
+      v.check(motors, "traction", "no car of the formation has motored_axles > 0");
+    }
     v.check(partitions <= static_cast<int>(formation.size()), "partitions", "cannot exceed the number of cars");
     checkFormation(v, formation, car_types, forces);
   }
@@ -166,6 +190,26 @@ struct LongitudinalTrainState {
   std::vector<double> snap_x, snap_v, snap_stroke;
   std::vector<double> start_x, start_v, start_a, start_stroke, start_stroke_rate;  // implicit: step-start values
   long sweeps = 0;  // implicit monolithic: Gauss–Seidel sweeps taken (statistics)
+  // integrator rk4: the whole ODE state (layout: LongitudinalTrainModel::Layout) and its stage scratch.
+  std::vector<double> y, k1, k2, k3, k4, ytmp;
+  // Electrical interface (traction): per pantograph, the supply voltage (V RMS), the
+  // hysteresis memory of the voltage the limits read, collecting (1) or not (0).
+  std::vector<double> supply_voltage, supply_memory, collecting;
+};
+
+// What the train delivers at one instant (traction): per motored axle and for the whole train.
+struct TractionSnapshot {
+  std::vector<traction::DriveOutputs> axles;
+  std::vector<double> torque_command;  // N·m per axle, before the anti-slip factor
+  double tractive_effort = 0.0;   // N, sum of the creep forces of the motored axles
+  double wheel_power = 0.0;       // W, sum of creep force × car speed
+  double pantograph_power = 0.0;  // W, drawn from the supply (+ motoring, − regeneration), all pantographs
+  double pneumatic_force = 0.0;   // N, total (≤ 0 while braking)
+  double electric_command = 0.0;  // N, electric brake commanded (≥ 0)
+  double notch = 0.0;             // applied notch
+  double traction_factor = 1.0;   // voltage × DC-link limit on traction
+  double regeneration_factor = 1.0;
+  bool dc_link_on = true;
 };
 
 class LongitudinalTrainModel {
@@ -188,6 +232,50 @@ class LongitudinalTrainModel {
   // and its deflection (m, + extension) in state s.
   double endForce(const LongitudinalTrainState& s, std::size_t end) const;
   double endDeflection(const LongitudinalTrainState& s, std::size_t end) const;
+  // Davis running resistance of car i at speed v (N, opposing v).
+  double resistance(std::size_t car, double v) const;
+
+  // --- integrator rk4 and traction ---
+  // ODE layout: x (n), v (n), strokes (m), then the train-level states, then kStride per
+  // motored axle.
+  enum Global : std::size_t {
+    kNotch = 0,      // applied driver notch
+    kPneumatic,      // N, pneumatic brake force of the whole train (lagged)
+    kDcEnergy,       // J, DC-link energy
+    kWorkAirgap,     // J, ∫ Σ T_e ω_m dt
+    kWorkWheel,      // J, ∫ Σ F_creep v dt (motored axles)
+    kWorkResistance, // J, ∫ Σ R |v| dt
+    kWorkGrade,      // J, ∫ Σ m g sinθ v dt
+    kLossGear,       // J
+    kLossCoupling,   // J
+    kLossAxle,       // J
+    kLossSlip,       // J, ∫ Σ F_creep Δv dt
+    kWorkPneumatic,  // J, ∫ −Σ F_pn v dt
+    kWorkEnds,       // J, absorbed by the car ends, ∫ −Σ F_e (v_front − v_rear) dt
+    kEnergyPantograph,  // J, ∫ P_panto dt while collecting
+    kWorkElectric,   // J, ∫ Σ motor terminal power dt (dq; = airgap for the torque source)
+    kGlobalCount
+  };
+  bool hasTraction() const { return config_.traction.has_value(); }
+  std::size_t axleCount() const { return axle_car_.size(); }
+  std::size_t axleCar(std::size_t a) const { return axle_car_[a]; }
+  std::size_t globalOffset() const { return 2 * carCount() + endCount(); }
+  std::size_t driveOffset(std::size_t a) const { return globalOffset() + kGlobalCount + a * traction::kStride; }
+  // Everything the train delivers at state s (fills snap; allocates nothing once snap is sized).
+  void evaluate(LongitudinalTrainState& s, TractionSnapshot& snap) const;  // uses s's stage scratch
+  TractionSnapshot makeSnapshot() const;
+  // Kinetic energy of the cars (with the rotating-mass factor) and the drives' stored energy, J.
+  double mechanicalEnergy(const LongitudinalTrainState& s) const;
+  // Energy balance residual, J: airgap work − (mechanical energy − e0 + resistance + grade +
+  // losses + pneumatic + car-end work). Zero to the integrator's error.
+  double energyResidual(const LongitudinalTrainState& s, double e0) const;
+  std::size_t pantographCount() const;
+  double pantographChainage(const LongitudinalTrainState& s, std::size_t k) const;
+  // W drawn at pantograph k (+ motoring, − regeneration): the train's P_panto split equally over
+  // the collecting pantographs; snap from evaluate() at the same state.
+  double pantographPower(const LongitudinalTrainState& s, const TractionSnapshot& snap, std::size_t k) const;
+  void setSupplyVoltage(LongitudinalTrainState& s, std::size_t k, double volts) const;
+  void setCollecting(LongitudinalTrainState& s, std::size_t k, bool on) const;
 
  private:
   double externalForce(std::size_t car, double t, double x, double v) const;
@@ -196,6 +284,9 @@ class LongitudinalTrainModel {
   double acceleration(std::size_t car, double t, double x, double v, double front_force, double rear_force) const;
   void stepExplicit(LongitudinalTrainState& s, double h) const;
   void stepImplicit(LongitudinalTrainState& s, double h) const;
+  void stepRk4(LongitudinalTrainState& s, double h) const;
+  // Right-hand side of the rk4 ODE at time t; fills snap when given.
+  void derivative(const LongitudinalTrainState& s, double t, const double* y, double* dy, TractionSnapshot* snap) const;
   // Implicit step of car i (Newmark) from its step-start values in `start` with the given
   // neighbour states; writes the car's new x, v, a and its front end's stroke; returns |Δa|.
   struct CarStart {
@@ -211,6 +302,9 @@ class LongitudinalTrainModel {
   std::vector<std::vector<std::size_t>> programmes_;  // per car: indices into config_.forces (copy-safe)
   vehicle::SeriesSpringDamper damper_;
   line::Alignment alignment_;
+  std::vector<std::size_t> axle_car_;  // car of every motored axle
+  double total_mass_ = 0.0;            // kg, Σ m
+  double notch_rate_ = 1.0;            // 1/s, jerk limit as a notch rate
 };
 
 }  // namespace hstsim::train

@@ -26,6 +26,13 @@ class LongitudinalTrain final : public Component {
   void loadState(const StateArchive& archive) override;
   IntegratorStatistics statistics() const override;
 
+  // Electrical interface (traction; the power-supply coupling calls these once per exchange).
+  std::size_t pantographCount() const { return model_.pantographCount(); }
+  double pantographChainage(std::size_t k) const { return model_.pantographChainage(state_, k); }  // m, now
+  double pantographPower(std::size_t k) const;  // W drawn (+ motoring, − regeneration)
+  void setSupplyVoltage(std::size_t k, double volts) { model_.setSupplyVoltage(state_, k, volts); }  // V RMS, held
+  void setCollecting(std::size_t k, bool on) { model_.setCollecting(state_, k, on); }
+
   const LongitudinalTrainModel& model() const { return model_; }
   const LongitudinalTrainState& state() const { return state_; }
 
@@ -34,6 +41,13 @@ class LongitudinalTrain final : public Component {
   LongitudinalTrainState state_;
   int series_x_ = -1, series_v_ = -1, series_a_ = -1, series_force_ = -1, series_deflection_ = -1;
   std::vector<double> row_;
+  // traction
+  void recordTraction(OutputRecorder& out);
+  mutable TractionSnapshot snap_;
+  double energy0_ = 0.0;  // mechanical energy at t0 (for the balance residual)
+  int s_torque_ = -1, s_command_ = -1, s_slip_ = -1, s_creep_ = -1, s_motor_speed_ = -1, s_reaction_ = -1, s_slip_factor_ = -1;
+  int s_id_ = -1, s_iq_ = -1, s_flux_ = -1;
+  int s_train_ = -1, s_energy_ = -1, s_panto_power_ = -1, s_panto_voltage_ = -1;
 };
 
 }  // namespace hstsim::train
