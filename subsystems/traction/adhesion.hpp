@@ -30,7 +30,7 @@ struct AdhesionSection {
 };
 
 struct AdhesionConfig {
-  double k = 0.7;  // m/s, slip-curve parameter K [recall: Open Rails' default]; peak at Δv = K/μ_max
+  double k = 0.2;  // m/s, slip-curve parameter K [chosen: dry peak (μ 0.33) at 0.6 m/s slip]; peak at Δv = K/μ_max
   double friction_scale = 1.0;  // -, everywhere outside the sections
   std::vector<AdhesionSection> sections;
 

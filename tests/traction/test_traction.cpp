@@ -345,3 +345,92 @@ TEST(TractionTrain, EnergyBalanceDqMotorAndBraking) {
   EXPECT_LT(r.snap.axles[0].motor_torque, 0.0);  // regenerating
   EXPECT_LT(r.snap.pantograph_power, r.model.config().traction->electrical.auxiliary_power);
 }
+
+namespace {
+struct SlipRun {
+  double max_slip_held = 0.0, mean_force = 0.0, n_load = 0.0, max_slip = 0.0, mean_available = 0.0;
+};
+// One motor car at full notch from 10 m/s runs onto a wet section at 30 m (μ scaled by 0.25):
+// the demand (μ ≈ 0.071) exceeds the wet peak (0.064).
+SlipRun lowAdhesion(bool anti_slip) {
+  auto c = emu(1, 0);
+  c.initial_speed = 10.0;
+  c.traction->driver.at = {0.0};
+  c.traction->driver.notch = {1.0};
+  c.traction->adhesion.sections = {{30.0, 1e5, 0.25}};
+  c.traction->drive.anti_slip.enabled = anti_slip;
+  TrainRun r(c);
+  SlipRun out;
+  out.n_load = 5.3e4 * 9.81 / 8.0;
+  int samples = 0;
+  for (int k = 0; k < 100; ++k) {  // 10 s in 0.1 s
+    r.advance(0.1);
+    const double slip = std::max(std::abs(r.snap.axles[0].slip_speed[0]), std::abs(r.snap.axles[0].slip_speed[1]));
+    out.max_slip = std::max(out.max_slip, slip);
+    if (r.s.time > 5.0) {  // held phase: 3 s after entering the section
+      out.max_slip_held = std::max(out.max_slip_held, slip);
+      out.mean_force += r.snap.axles[0].force;
+      out.mean_available += 2.0 * out.n_load * slipCurve(0.4, 0.25 * curtiusKniffler(r.s.v[0]), 0.2);
+      ++samples;
+    }
+  }
+  out.mean_force /= samples;
+  out.mean_available /= samples;
+  return out;
+}
+}  // namespace
+
+TEST(TractionTrain, AntiSlipHoldsTheSlipSpeedOnALowAdhesionSection) {
+  const SlipRun with = lowAdhesion(true), without = lowAdhesion(false);
+  const double set = 0.4;
+  // Without control the wheelset runs away past the slip-curve peak (the check can fail).
+  EXPECT_GT(without.max_slip, 3.0);
+  // With it the slip speed stays near the set point ...
+  EXPECT_LT(with.max_slip_held, set + 0.1);
+  EXPECT_GT(with.max_slip_held, set - 0.1);
+  // ... and the axle transmits what the adhesion law gives at the controlled creep, 2 N u(Δv_set)
+  // with μ_max at the car's speed: within 2 % (the slip speed rides within ±0.1 m/s of the set
+  // point, where u changes by ≈ 1 % per 0.04 m/s).
+  EXPECT_NEAR(with.mean_force / with.mean_available, 1.0, 0.02);
+}
+
+TEST(TractionTrain, LossOfCollectionCutsTractionAfterTheDcLinkHoldUp) {
+  auto c = emu(1, 0);
+  c.initial_speed = 20.0;
+  c.time_step = 1e-4;  // the hold-up is 0.1 s here (one motor car on the train's DC links)
+  c.traction->driver.at = {0.0};
+  c.traction->driver.notch = {1.0};
+  train::LongitudinalTrainModel m(c);
+  auto s = m.initialState();
+  auto snap = m.makeSnapshot();
+  for (int k = 0; k < 30000; ++k) m.step(s, 1e-4);  // 3 s: the jerk-limited notch is at 1
+  m.evaluate(s, snap);
+  const double p = snap.pantograph_power;
+  const auto& el = c.traction->electrical;
+  const double expected = dcLinkHoldUp(el.dc_capacitance, el.dc_voltage, el.dc_min_voltage, p);
+  m.setCollecting(s, 0, false);
+  const double t_loss = s.time;
+  double t_cut = -1.0;
+  for (int k = 0; k < 20000 && t_cut < 0; ++k) {
+    m.step(s, 1e-4);
+    m.evaluate(s, snap);
+    if (!snap.dc_link_on) t_cut = s.time;
+  }
+  ASSERT_GT(t_cut, 0.0);
+  // The power drawn changes by < 0.5 % over the 0.1 s hold-up (the car gains 0.07 m/s at
+  // 20 m/s); the step adds ≤ 1e-4 s.
+  EXPECT_NEAR(t_cut - t_loss, expected, 5e-3 * expected + 1e-4);
+  EXPECT_EQ(m.pantographPower(s, snap, 0), 0.0);
+  // Torque falls after the cut; collection back recharges the link and traction resumes.
+  for (int k = 0; k < 1500; ++k) m.step(s, 1e-4);  // 0.15 s = 15 torque time constants
+  m.evaluate(s, snap);
+  EXPECT_LT(std::abs(snap.axles[0].motor_torque), 0.01 * std::abs(snap.torque_command[0]) + 1.0);
+  m.setCollecting(s, 0, true);
+  for (int k = 0; k < 1000; ++k) m.step(s, 1e-4);
+  m.evaluate(s, snap);
+  EXPECT_GT(snap.axles[0].motor_torque, 0.5 * snap.torque_command[0]);
+  // Low voltage limits the effort: 18.25 kV after a fall gives the play-shifted factor.
+  m.setSupplyVoltage(s, 0, 18.25e3);
+  m.evaluate(s, snap);
+  EXPECT_NEAR(snap.traction_factor, (18.25e3 + 100.0 - 17.5e3) / 1.5e3, 1e-12);
+}
