@@ -60,8 +60,12 @@ void driveDerivative(const DriveConfig& c, const AdhesionConfig& a, const double
   dy[kCouplingTwist] = rel;
   dy[kMotorSpeed] = (o.motor_torque - tc) / c.rotor_inertia;
   dy[kAxleTwist] = tw;
-  dy[kWheel1Speed] = (t_axle - tt - o.creep_force[0] * r) / (c.wheel_inertia + c.gear_inertia);
-  dy[kWheel2Speed] = (tt - o.creep_force[1] * r) / c.wheel_inertia;
+  // Disc brake torques, opposing each wheel's spin.
+  const double tb1 = 0.5 * in.brake_force * r * std::clamp(w1 * r / in.brake_speed, -1.0, 1.0);
+  const double tb2 = 0.5 * in.brake_force * r * std::clamp(w2 * r / in.brake_speed, -1.0, 1.0);
+  o.brake_power = tb1 * w1 + tb2 * w2;
+  dy[kWheel1Speed] = (t_axle - tt - o.creep_force[0] * r - tb1) / (c.wheel_inertia + c.gear_inertia);
+  dy[kWheel2Speed] = (tt - o.creep_force[1] * r - tb2) / c.wheel_inertia;
 
   o.force = o.creep_force[0] + o.creep_force[1];
   o.airgap_power = o.motor_torque * wm;

@@ -93,6 +93,8 @@ struct DriveInputs {
   double normal_load;     // N per wheel
   double mu_max;          // -, maximum adhesion at this wheelset (Curtius–Kniffler × chainage scale)
   double torque_command;  // N·m at the motor before the anti-slip factor
+  double brake_force = 0.0;   // N at the rail, pneumatic disc brake of this axle (≥ 0), half on each wheel's disc
+  double brake_speed = 0.05;  // m/s, the disc torque is ramped over ±this circumferential speed (no reversal at rest)
 };
 
 struct DriveOutputs {
@@ -104,6 +106,7 @@ struct DriveOutputs {
   double creep_force[2];   // N
   double airgap_power;     // W, T_e ω_m
   double gear_loss, coupling_loss, axle_loss, slip_loss;  // W, all ≥ 0
+  double brake_power;      // W dissipated in the discs (≥ 0)
   double electrical_power; // W, dq: (3/2)(u_d i_d + u_q i_q) at the terminals; torque source: T_e ω_m
 };
 

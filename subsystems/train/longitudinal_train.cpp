@@ -403,15 +403,18 @@ void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double 
     }
     const double pn = y[g + kPneumatic];
     dy[g + kPneumatic] = (demand - pn) / tr.brake.pneumatic_time_constant;
-    double pn_total = 0.0;
+    // Pneumatic brake shares by mass; on a car with drives the discs act on its motored axles'
+    // wheels (their spin is a state), on the other axles and on trailers on the car.
     for (std::size_t i = 0; i < n; ++i) {
-      const double f = -pn * carType(i).mass / total_mass_ * std::clamp(v[i] / tr.brake.stop_speed, -1.0, 1.0);
+      const LongitudinalCarType& c = carType(i);
+      const double share = pn * c.mass / total_mass_;
+      const double on_car = share * (1.0 - static_cast<double>(c.motored_axles) / c.axles);
+      const double f = -on_car * std::clamp(v[i] / tr.brake.stop_speed, -1.0, 1.0);
       acc[i] += f;
-      pn_total += f;
       dy[g + kWorkPneumatic] -= f * v[i];
     }
     // Drives.
-    double wheel_power = 0.0, effort = 0.0;
+    double wheel_power = 0.0, effort = 0.0, airgap_power = 0.0;
     for (std::size_t a = 0; a < axleCount(); ++a) {
       const std::size_t i = axle_car_[a];
       const LongitudinalCarType& c = carType(i);
@@ -420,6 +423,8 @@ void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double 
       in.normal_load = c.mass * kGravity / (2.0 * c.axles);
       in.mu_max = tr.adhesion.scaleAt(x[i]) * traction::curtiusKniffler(v[i]);
       in.torque_command = torque;
+      in.brake_force = pn * c.mass / total_mass_ / c.axles;
+      in.brake_speed = tr.brake.stop_speed;
       traction::DriveOutputs o;
       traction::driveDerivative(dc, tr.adhesion, y + driveOffset(a), in, dy + driveOffset(a), o);
       acc[i] += o.force;
@@ -431,13 +436,20 @@ void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double 
       dy[g + kLossCoupling] += o.coupling_loss;
       dy[g + kLossAxle] += o.axle_loss;
       dy[g + kLossSlip] += o.slip_loss;
+      dy[g + kWorkPneumatic] += o.brake_power;
+      airgap_power += o.airgap_power;
       if (snap) {
         snap->axles[a] = o;
         snap->torque_command[a] = torque;
       }
     }
     dy[g + kWorkWheel] = wheel_power;
-    const double p_panto = dc_on ? (wheel_power >= 0.0 ? wheel_power / el.efficiency : wheel_power * el.efficiency) + el.auxiliary_power : 0.0;
+    // The supply sees the motors: P_panto = P/η + P_aux motoring, P·η + P_aux regenerating, with
+    // P the motors' shaft power referred to the wheel (air-gap power × η_gear, the §10
+    // P_wheel in steady running) — not the creep forces, which also carry the pneumatic brake
+    // and the rotating masses' inertia.
+    const double p_drive = airgap_power * dc.gear_efficiency;
+    const double p_panto = dc_on ? (p_drive >= 0.0 ? p_drive / el.efficiency : p_drive * el.efficiency) + el.auxiliary_power : 0.0;
     if (any) {
       dy[g + kEnergyPantograph] = p_panto;
     } else if (y[g + kDcEnergy] > e_min) {
@@ -447,7 +459,7 @@ void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double 
       snap->tractive_effort = effort;
       snap->wheel_power = wheel_power;
       snap->pantograph_power = any ? p_panto : 0.0;
-      snap->pneumatic_force = pn_total;
+      snap->pneumatic_force = -pn;  // commanded total (discs on wheels and on cars)
       snap->electric_command = e_cmd;
       snap->notch = notch;
       snap->traction_factor = f_trac;

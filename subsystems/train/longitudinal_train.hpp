@@ -204,7 +204,7 @@ struct TractionSnapshot {
   double tractive_effort = 0.0;   // N, sum of the creep forces of the motored axles
   double wheel_power = 0.0;       // W, sum of creep force × car speed
   double pantograph_power = 0.0;  // W, drawn from the supply (+ motoring, − regeneration), all pantographs
-  double pneumatic_force = 0.0;   // N, total (≤ 0 while braking)
+  double pneumatic_force = 0.0;   // N, pneumatic brake force of the whole train (lagged command, ≤ 0 while braking)
   double electric_command = 0.0;  // N, electric brake commanded (≥ 0)
   double notch = 0.0;             // applied notch
   double traction_factor = 1.0;   // voltage × DC-link limit on traction
@@ -250,7 +250,7 @@ class LongitudinalTrainModel {
     kLossCoupling,   // J
     kLossAxle,       // J
     kLossSlip,       // J, ∫ Σ F_creep Δv dt
-    kWorkPneumatic,  // J, ∫ −Σ F_pn v dt
+    kWorkPneumatic,  // J, dissipated by the pneumatic brakes (discs on the drives' wheels and on the cars)
     kWorkEnds,       // J, absorbed by the car ends, ∫ −Σ F_e (v_front − v_rear) dt
     kEnergyPantograph,  // J, ∫ P_panto dt while collecting
     kWorkElectric,   // J, ∫ Σ motor terminal power dt (dq; = airgap for the torque source)
