@@ -564,6 +564,21 @@ TEST(Cli, LongitudinalTrainRestartThreadsAndReport) {
     EXPECT_TRUE(j["longitudinal_train"]["car_ends"][0].contains(key)) << key;
 }
 
+TEST(Cli, TractionTrainRestartsBitwise) {
+  // The longitudinal train with drives (RK4 over cars, drives, driver, brakes and energy
+  // integrals; blended braking into the emergency brake) restarts bitwise after kill -9, and
+  // its energy balance residual is written.
+  const std::string c = "'" + std::string(HSTSIM_SOURCE_DIR) +
+                        "/cases/traction/emergency_brake_350.yaml' --set simulation.duration=3.0 --set checkpoint.interval=1.0 "
+                        "--set longitudinal_train.traction.driver.emergency_time=2.5";
+  const fs::path ref = scratch("trac_ref"), killed = scratch("trac_kill");
+  ASSERT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=25").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+}
+
 TEST(Cli, MultibodyTrainRestartThreadsAndReport) {
   // The multibody train (4 cars, 2 partitions): kill -9 between checkpoints and a restart, and a
   // run on 2 threads, give bitwise the results of the uninterrupted 1-thread run; the report

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "subsystems/traction/adhesion.hpp"
@@ -101,6 +102,8 @@ TEST(Davis, Crh380alValues) {
 TEST(InductionMotor, EquivalentCircuitOfTheMslMachine) {
   const double slip = (1500.0 - 1440.45) / 1500.0;
   const SteadyState s = equivalentCircuit(msl(), 100.0, 50.0, slip);
+  std::printf("[figure] MSL machine at 1440.45 rpm: T %.3f N m, I %.2f A, P %.1f W, eta %.4f, cos phi %.4f\n", s.torque, s.current,
+              s.output_power, s.efficiency, s.power_factor);
   // The published rated point, to its printed digits.
   EXPECT_NEAR(s.torque, 161.41, 0.005);
   EXPECT_NEAR(s.current, 100.0, 0.05);
@@ -123,6 +126,8 @@ TEST(InductionMotor, DqSteadyStateEqualsTheEquivalentCircuit) {
   const double current = std::hypot(x[0], x[1]) / std::sqrt(2.0);
   const double p_in = 1.5 * u * x[0];
   // 1e-6: the two are the same physics; what remains is the decayed transient and rounding.
+  std::printf("[figure] dq steady state vs circuit: T %.6f / %.6f N m, I %.6f / %.6f A, eta %.6f, cos phi %.6f\n", torque, s.torque,
+              current, s.current, torque * wm / p_in, p_in / (3.0 * 100.0 * current));
   EXPECT_NEAR(torque / s.torque, 1.0, 1e-6);
   EXPECT_NEAR(current / s.current, 1.0, 1e-6);
   EXPECT_NEAR(p_in / s.input_power, 1.0, 1e-6);
@@ -221,6 +226,7 @@ TEST(Drive, AxleTorsionAgainstTheTwoDiscClosedForm) {
   }
   ASSERT_GT(crossings, 10);
   const double measured = 2.0 * std::numbers::pi * (crossings - 1) / (last - first);
+  std::printf("[figure] axle torsion: %.4f Hz measured, %.4f Hz closed form\n", measured / (2 * std::numbers::pi), w / (2 * std::numbers::pi));
   // Interpolated crossings over ~30 periods at 4700 steps per period: well below 1e-5.
   EXPECT_NEAR(measured / w, 1.0, 1e-5);
   EXPECT_NEAR(w / (2.0 * std::numbers::pi), 104.0, 2.0);  // §6: ≈ 106 Hz with 38 kg·m² per wheel (here + 5 kg·m² gear)
@@ -320,6 +326,8 @@ TEST(TractionTrain, EnergyBalanceTorqueSource) {
   const double airgap = r.work(train::LongitudinalTrainModel::kWorkAirgap);
   ASSERT_GT(airgap, 1e6);
   ASSERT_GT(r.s.v[0], 5.0);
+  std::printf("[figure] energy balance (torque source, 20 s): residual %.3e of %.4e J air-gap work\n",
+              r.model.energyResidual(r.s, r.e0) / airgap, airgap);
   // Every power is an ODE state integrated by the same RK4 as the motion: the balance holds to
   // the integrator's local error (≪ 1e-6 of the work at h = 0.2 ms), not to a quadrature's.
   EXPECT_LT(std::abs(r.model.energyResidual(r.s, r.e0)) / airgap, 1e-6);
@@ -341,6 +349,8 @@ TEST(TractionTrain, EnergyBalanceDqMotorAndBraking) {
   r.advance(6.0);
   const double airgap = std::abs(r.work(train::LongitudinalTrainModel::kWorkAirgap));
   ASSERT_GT(r.work(train::LongitudinalTrainModel::kWorkPneumatic), 1e5);  // blending reached the air brake? (service > electric at low mass share)
+  std::printf("[figure] energy balance (dq/FOC, traction then blended brake, 6 s): residual %.3e\n",
+              r.model.energyResidual(r.s, r.e0) / (airgap + r.work(train::LongitudinalTrainModel::kWorkPneumatic)));
   EXPECT_LT(std::abs(r.model.energyResidual(r.s, r.e0)) / (airgap + r.work(train::LongitudinalTrainModel::kWorkPneumatic)), 1e-6);
   EXPECT_LT(r.snap.axles[0].motor_torque, 0.0);  // regenerating
   EXPECT_LT(r.snap.pantograph_power, r.model.config().traction->electrical.auxiliary_power);
@@ -383,6 +393,8 @@ SlipRun lowAdhesion(bool anti_slip) {
 TEST(TractionTrain, AntiSlipHoldsTheSlipSpeedOnALowAdhesionSection) {
   const SlipRun with = lowAdhesion(true), without = lowAdhesion(false);
   const double set = 0.4;
+  std::printf("[figure] anti-slip: held max slip %.3f m/s (set 0.4), force / 2N u(set) %.4f; without control max slip %.2f m/s\n",
+              with.max_slip_held, with.mean_force / with.mean_available, without.max_slip);
   // Without control the wheelset runs away past the slip-curve peak (the check can fail).
   EXPECT_GT(without.max_slip, 3.0);
   // With it the slip speed stays near the set point ...
@@ -417,6 +429,7 @@ TEST(TractionTrain, LossOfCollectionCutsTractionAfterTheDcLinkHoldUp) {
     if (!snap.dc_link_on) t_cut = s.time;
   }
   ASSERT_GT(t_cut, 0.0);
+  std::printf("[figure] DC-link hold-up: %.5f s measured, %.5f s = C(U^2-Umin^2)/(2P) at P = %.4e W\n", t_cut - t_loss, expected, p);
   // The power drawn changes by < 0.5 % over the 0.1 s hold-up (the car gains 0.07 m/s at
   // 20 m/s); the step adds ≤ 1e-4 s.
   EXPECT_NEAR(t_cut - t_loss, expected, 5e-3 * expected + 1e-4);
