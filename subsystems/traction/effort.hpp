@@ -17,7 +17,7 @@ namespace hstsim::traction {
 // F(v) = a + b·v + c/v.  The §2 CRH380AL table is four such pieces (constant, two lines, a
 // hyperbola of constant wheel power).
 struct EffortPiece {
-  double up_to = std::numeric_limits<double>::infinity();  // m/s, upper end of the range (last piece: omit)
+  double up_to = 1e30;  // m/s, upper end of the range (last piece: omit; finite so the effective case file reads back)
   double a = 0.0;  // N
   double b = 0.0;  // N*s/m
   double c = 0.0;  // W (F = c/v: constant power)

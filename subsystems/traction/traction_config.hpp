@@ -27,7 +27,7 @@ struct DriverConfig {
   std::vector<double> target_speed;  // m/s, kTargetSpeed
   double speed_gain = 0.5;      // 1/(m/s), notch per m/s of speed error (target speed)
   double jerk_limit = 0.7;      // m/s³ [recall 0.6–0.8]
-  double emergency_time = std::numeric_limits<double>::infinity();  // s, emergency brake from then on
+  double emergency_time = 1e30;  // s, emergency brake from then on (default: never; finite so the effective case reads back)
 
   template <class V>
   void visit(V& v) {
