@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Benchmark (not a test): the 8-car traction start (cases/traction/traction_start_8car.yaml) on
-# one thread, wall time per simulated second with the torque-source motors (whole start, 650 s
+# one thread, wall time per simulated second with the torque-source motors (whole start, 750 s
 # simulated) and with the dq induction motors under FOC (first 60 s of the same start).
 #   bench/traction_start.sh [REPEAT=1]
 set -euo pipefail

@@ -6,7 +6,7 @@ case:
   name: traction_start_8car
   description: 8-car EMU, traction start from rest to 350 km/h (longitudinal train, drives, adhesion)
 simulation:
-  duration: 650.0
+  duration: 750.0
   macro_step: 0.1
 output:
   interval: 0.5
@@ -20,5 +20,5 @@ longitudinal_train:
       mode: target_speed
       at: [0.0]
       target_speed: [97.2222222222]   # m/s (350 km/h)
-      speed_gain: 0.5
+      speed_gain: 5.0           # notch per m/s (P controller: holds 349.4 km/h with notch 0.85, a 0.17 m/s offset)
       jerk_limit: 0.7
