@@ -119,6 +119,30 @@ TEST(LongitudinalTrain, TractionStepAgainstTheLumpedMassSpringChain) {
     }
 }
 
+TEST(LongitudinalTrain, Rk4WholeTrainAgainstTheLumpedMassSpringChain) {
+  // integrator rk4 (the whole train as one ODE; what traction uses) on the same chain: RK4's
+  // error is O((ωh)⁴), far below the 1e-4 bound of the other integrators.
+  const std::size_t n = 8;
+  const double k = 1e7, f = 1e5, h = 1e-3;
+  LongitudinalTrainConfig c = chain(n, k, 0.0);
+  c.integrator = CarIntegrator::kRk4;
+  c.forces = {ForceProgramme{0, {0.0}, {f}}};
+  const LongitudinalTrainModel model(c);
+  LongitudinalTrainState s = model.initialState();
+  double peak = 0.0, worst = 0.0;
+  for (int step = 0; step < 2000; ++step) {
+    model.step(s, h);
+    for (std::size_t e = 0; e < n - 1; ++e) {
+      const double exact = chainEndForce(n, 5e4, k, f, e, s.time);
+      peak = std::max(peak, std::abs(exact));
+      worst = std::max(worst, std::abs(model.endForce(s, e) - exact));
+    }
+  }
+  std::printf("rk4 at 1 ms: worst %.3e of peak %.0f N\n", worst / peak, peak);
+  EXPECT_GT(peak, 1.5 * f * 7.0 / 8.0);
+  EXPECT_LT(worst, 1e-4 * peak);
+}
+
 TEST(LongitudinalTrain, ExplicitSweepEqualsTheMonolithicIntegration) {
   // Zhai's new positions depend on each car's own state only, so the neighbours' predictions
   // are exact and the order of the cars cannot matter: bitwise equal for any P.
