@@ -130,8 +130,20 @@ struct AxleLoadCouplingConfig {
   }
 };
 
+// The longitudinal train's drives on the traction network (coupling/traction_power).
+struct TrainSupplyCouplingConfig {
+  int track = 0;
+
+  template <class V>
+  void visit(V& v) {
+    v.optional("track", track, {"-", "Track of power_supply.line the longitudinal train runs on (0 = the first); the exchange interval is power_supply.interval"},
+               schema::atLeast(0));
+  }
+};
+
 struct CouplingsConfig {
   AxleLoadCouplingConfig axle_loads;
+  TrainSupplyCouplingConfig train_supply;
   coupling::PantographContactConfig pantograph_contact;
   coupling::PantographBaseConfig pantograph_base;
 
@@ -140,6 +152,7 @@ struct CouplingsConfig {
     v.section("axle_loads", axle_loads, {"", "Moving axle loads on the bridge deck"});
     v.section("pantograph_contact", pantograph_contact, {"", "Penalty contact between the pantographs' strips and the contact wire"});
     v.section("pantograph_base", pantograph_base, {"", "Pantographs on car roofs (pantographs[].car): carbody motion at the mount to the base, base reaction to the carbody"});
+    v.section("train_supply", train_supply, {"", "The longitudinal train's pantographs on the traction network (power_supply): power drawn at their chainage, voltage back to the drives"});
   }
 };
 
@@ -373,6 +386,9 @@ struct CaseConfig {
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
     if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
+    if (power_supply && longitudinal_train)
+      v.check(couplings.train_supply.track < static_cast<int>(power_supply->line.tracks.size()), "couplings",
+              "couplings.train_supply.track must name a track of power_supply.line.tracks (it has " + std::to_string(power_supply->line.tracks.size()) + ")");
     v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||
                 multibody_train.has_value() || power_supply.has_value(), "case",
             "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail, longitudinal_train and/or power_supply");

@@ -198,6 +198,15 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     power_supply_ = std::make_unique<power_supply::TractionPowerSupply>("power_supply", *config_.power_supply,
                                                                         config_.power_supply->interval > 0 ? static_cast<int>(std::llround(every)) : 1);
     scheduler_.add(*power_supply_);
+    // The longitudinal train's drives on the network: its pantographs load the network, the
+    // voltage limits the drives (coupling/traction_power). Exchanged at the network's solve
+    // interval, before the train advances (the train was added first).
+    if (longitudinal_train_ && longitudinal_train_->pantographCount() > 0) {
+      const int interval = config_.power_supply->interval > 0 ? static_cast<int>(std::llround(every)) : 1;
+      train_supply_ = std::make_unique<coupling::TrainOnPowerSupply>("train_supply", interval, *longitudinal_train_, *power_supply_, *config_.power_supply,
+                                                                     config_.couplings.train_supply.track);
+      scheduler_.add(*train_supply_);
+    }
   }
   if (config_.fsi) {
     // Fluid-structure co-simulation (coupling/fsi, docs/fsi.md): the fluid side is owned by the

@@ -12,6 +12,7 @@
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "coupling/track/track_assembly.hpp"
+#include "coupling/traction_power/train_on_supply.hpp"
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/field_output.hpp"
 #include "subsystems/bridge/viaduct.hpp"
@@ -88,6 +89,7 @@ class Simulation {
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs
   std::unique_ptr<train::LongitudinalTrain> longitudinal_train_;
   std::unique_ptr<power_supply::TractionPowerSupply> power_supply_;  // the traction network (issue 17)
+  std::unique_ptr<coupling::TrainOnPowerSupply> train_supply_;       // the longitudinal train's drives on it
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;

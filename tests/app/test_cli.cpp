@@ -945,3 +945,72 @@ TEST(Cli, PowerSupplyEn50641LikeRegressionAndRestart) {
   EXPECT_GT(energy, 720.0 * p.col(0).minCoeff());
   EXPECT_LT(energy, 720.0 * p.col(0).maxCoeff());
 }
+
+// Issue 17, the electro-mechanical loop (coupling/traction_power): the 8-car EMU's drives on the
+// 2x25 kV network of cases/traction/traction_start_on_network.yaml, started from rest 300 m
+// before the neutral section, output every macro step (0.1 s = one network solve).
+//  - The voltage the drives hold after step k is the network's solve of step k − 1 (one exchange
+//    late, by design), and the network's load at step k is the power the train drew at the end
+//    of step k − 1: both bitwise, where the network did not limit the load.
+//  - In the neutral section a pantograph does not collect: the network sees no load there, and
+//    once both pantographs are in it and the DC link's hold-up (≈ 46 ms) is spent, the tractive
+//    effort falls below 5 % of its value before the section and the train decelerates.
+//  - kill -9 between checkpoints and a restart give the uninterrupted run bitwise.
+TEST(Cli, TractionDrivesOnThePowerSupplyLoopAndRestartBitwise) {
+  const std::string set = " --set longitudinal_train.lead_chainage=29700 --set simulation.duration=60 --set output.interval=0.1";
+  const fs::path ref = scratch("traction_network_ref"), killed = scratch("traction_network_kill");
+  const std::string c = "../../cases/traction/traction_start_on_network.yaml";
+  ASSERT_EQ(runHstsim("run " + c + set + " -q -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + c + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=333").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+
+  const hstsim::io::ResultsReader r(ref / "results.h5");
+  const Eigen::MatrixXd u_train = r.read("longitudinal_train/traction/pantograph_voltage");
+  const Eigen::MatrixXd p_train = r.read("longitudinal_train/traction/pantograph_power");
+  const Eigen::MatrixXd u_net = r.read("power_supply/pantograph_voltage");
+  const Eigen::MatrixXd p_net = r.read("power_supply/pantograph_power");
+  const Eigen::MatrixXd x_net = r.read("power_supply/pantograph_chainage");
+  const Eigen::MatrixXd limit = r.read("power_supply/limitation");
+  const Eigen::MatrixXd train = r.read("longitudinal_train/traction/train");  // column 0: tractive effort
+  const Eigen::MatrixXd accel = r.read("longitudinal_train/car_acceleration");
+  ASSERT_EQ(u_net.cols(), 4);  // the prescribed train's two pantographs, then the EMU's two
+  // Either of the EMU's pantographs in the neutral section at row k (the demand is then split
+  // over the collecting one, so the exchange at k sees other flags than the state at k − 1).
+  auto inNeutral = [&](Eigen::Index k) {
+    for (Eigen::Index j = 2; j < 4; ++j)
+      if (x_net(k, j) >= 29950.0 && x_net(k, j) <= 30050.0) return true;
+    return false;
+  };
+  int checked = 0, inside = 0, coasting = 0;
+  double effort_before = 0;
+  for (Eigen::Index k = 2; k < u_train.rows(); ++k)
+    for (Eigen::Index j = 0; j < 2; ++j) {
+      EXPECT_EQ(u_train(k, j), u_net(k - 1, 2 + j)) << "row " << k;
+      const double x = x_net(k, 2 + j);
+      if (x >= 29950.0 && x <= 30050.0) {
+        ++inside;
+        EXPECT_EQ(p_net(k, 2 + j), 0.0) << "row " << k << ": a pantograph in the neutral section draws nothing";
+      } else if (limit(k, 2 + j) == 1.0 && !inNeutral(k) && !inNeutral(k - 1)) {
+        // The network reports Re(U·I*) of its Newton solution, which meets the demand to the
+        // solver's tolerance (1e-9 of U_n on the voltages; 1e-8 of the demand on the power).
+        EXPECT_NEAR(p_net(k, 2 + j), p_train(k - 1, j), 1e-8 * std::abs(p_train(k - 1, j)) + 1e-6) << "row " << k;
+        ++checked;
+      }
+    }
+  for (Eigen::Index k = 1; k < x_net.rows(); ++k) {
+    const bool both_in = x_net(k, 2) >= 29950.0 && x_net(k, 2) <= 30050.0 && x_net(k, 3) >= 29950.0 && x_net(k, 3) <= 30050.0;
+    const bool both_in_before = x_net(k - 1, 2) >= 29950.0 && x_net(k - 1, 3) >= 29950.0 && x_net(k - 1, 2) <= 30050.0 && x_net(k - 1, 3) <= 30050.0;
+    if (x_net(k, 3) < 29950.0 && x_net(k, 2) < 29950.0) effort_before = train(k, 0);
+    if (both_in && both_in_before) {  // at least one solve (0.1 s ≫ the 46 ms hold-up) after both entered
+      ++coasting;
+      EXPECT_LT(train(k, 0), 0.05 * effort_before) << "row " << k;
+      EXPECT_LT(accel(k, 0), 0.0) << "row " << k;
+    }
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(inside, 4);
+  EXPECT_GT(coasting, 2) << "the run must carry both pantographs through the neutral section";
+  EXPECT_GT(effort_before, 1e5);
+}

@@ -564,7 +564,9 @@ TEST(Component, PrescribedTrainsAndRestartFromItsStateAreBitwiseTheSame) {
     }
     ASSERT_EQ(v.size(), v_ref.size());
     for (std::size_t i = 0; i < v.size(); ++i) EXPECT_EQ(v[i], v_ref[i]) << every << " " << i;
-    if (every == 5) EXPECT_EQ(v_ref[3], v_ref[0]);  // held between solves
+    if (every == 5) {
+      EXPECT_EQ(v_ref[3], v_ref[0]);  // held between solves
+    }
   }
 }
 
