@@ -5,13 +5,14 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=${1:-$root/build/bin/hstsim}
 doc=$root/docs/case-format.md
-table=$("$exe" schema)
-python3 - "$doc" "$table" <<'PY'
+# The table goes through a pipe: it is longer than one command-line argument may be (128 KiB).
+"$exe" schema | python3 -c '
 import sys
-doc, table = sys.argv[1], sys.argv[2]
+doc = sys.argv[1]
+table = sys.stdin.read()
 text = open(doc).read()
 b, e = "<!-- BEGIN GENERATED KEYS -->", "<!-- END GENERATED KEYS -->"
 head, rest = text.split(b, 1)
 _, tail = rest.split(e, 1)
 open(doc, "w").write(head + b + "\n" + table.rstrip("\n") + "\n" + e + tail)
-PY
+' "$doc"
