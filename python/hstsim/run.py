@@ -151,7 +151,7 @@ class Run:
         cols = self.columns(name)
         if len(cols) != a.shape[1]:
             cols = [f"c{i}" for i in range(a.shape[1])]
-        if cols and cols[0] == "t":
+        if name.startswith("fields/") and cols and cols[0] == "t":
             # A series on its own instants (the snapshots fields/<mesh>/displacement_<b>): its
             # first column is the time.
             t, a, cols = a[:, 0], a[:, 1:], cols[1:]

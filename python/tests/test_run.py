@@ -55,14 +55,19 @@ def test_series_match_the_file(any_run):
         for n in datasets:
             d = f[n]
             df = any_run.series(n)
-            assert df.shape == d.shape, n
-            assert list(df.columns) == [str(c) for c in d.attrs["columns"]], n
+            # Snapshot series (fields/...) carry their own instants in their first column "t":
+            # it becomes the index; every other series is indexed by the output times.
+            own_time = n.startswith("fields/")
+            values, index = (d[:, 1:], d[:, 0]) if own_time else (d[...], t)
+            cols = [str(c) for c in d.attrs["columns"]][1 if own_time else 0:]
+            assert df.shape == values.shape, n
+            assert list(df.columns) == cols, n
             assert df.attrs["unit"] == d.attrs["unit"] and df.attrs["unit"] == any_run.unit(n), n
             assert df.attrs["description"] == d.attrs["description"], n
             assert df.attrs["dataset"] == n
             assert set(df.attrs["units"]) == set(df.columns)
-            np.testing.assert_array_equal(df.to_numpy(), d[...], err_msg=n)
-            np.testing.assert_array_equal(df.index.to_numpy(), t)
+            np.testing.assert_array_equal(df.to_numpy(), values, err_msg=n)
+            np.testing.assert_array_equal(df.index.to_numpy(), index)
 
 
 def test_mixed_units_per_column(open_named):
