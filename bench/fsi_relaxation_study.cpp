@@ -24,14 +24,6 @@ FsiCouplingConfig explicitScheme(double lambda) {
   return c;
 }
 
-double maxError(const SplitOscillatorParameters& p, LoadApplication a, double lambda, double h, double T) {
-  const int n = static_cast<int>(std::lround(T / h));
-  const SplitRun r = runSplitOscillator(p, a, Integration::kExact, explicitScheme(lambda), h, n);
-  double e = 0;
-  for (int i = 0; i < n; ++i) e = std::max(e, std::abs(r.states[static_cast<std::size_t>(i)][0] - splitOscillatorExact(p, (i + 1) * h)[0]));
-  return e;
-}
-
 // Highest undamped natural frequency of the monolithic system.
 double omegaMax(const SplitOscillatorParameters& p) {
   const double a = (p.k1 + p.kc) / p.m1, d = (p.k2 + p.kc) / p.m2, b = p.kc * p.kc / (p.m1 * p.m2);
@@ -110,7 +102,7 @@ int main() {
   std::printf("| structure uses the load | lambda | h = 0.02 | h = 0.01 | h = 0.005 | order 0.02/0.01 | order 0.01/0.005 |\n|---|---|---|---|---|---|---|\n");
   for (int ai = 0; ai < 2; ++ai)
     for (double l : lambdas) {
-      const double e1 = maxError(p, apps[ai], l, 0.02, 5), e2 = maxError(p, apps[ai], l, 0.01, 5), e3 = maxError(p, apps[ai], l, 0.005, 5);
+      const double e1 = splitOscillatorExplicitError(p, apps[ai], l, 0.02, 5), e2 = splitOscillatorExplicitError(p, apps[ai], l, 0.01, 5), e3 = splitOscillatorExplicitError(p, apps[ai], l, 0.005, 5);
       std::printf("| %s | %.1f | %.3e | %.3e | %.3e | %.2f | %.2f |\n", names[ai], l, e1, e2, e3, std::log2(e1 / e2), std::log2(e2 / e3));
     }
 

@@ -1,5 +1,6 @@
 #include "coupling/fsi/split_oscillator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -191,6 +192,17 @@ std::array<double, 4> splitOscillatorTrapezoidal(const SplitOscillatorParameters
   Eigen::Vector4d y(p.x1, p.v1, p.x2, p.v2);
   for (int i = 0; i < n; ++i) y = lu.solve(R * y);
   return {y[0], y[1], y[2], y[3]};
+}
+
+double splitOscillatorExplicitError(const SplitOscillatorParameters& p, LoadApplication application, double lambda, double h, double T) {
+  FsiCouplingConfig c;
+  c.scheme = FsiScheme::kExplicit;
+  c.lambda = lambda;
+  const int n = static_cast<int>(std::lround(T / h));
+  const SplitRun r = runSplitOscillator(p, application, Integration::kExact, c, h, n);
+  double e = 0;
+  for (int i = 0; i < n; ++i) e = std::max(e, std::abs(r.states[static_cast<std::size_t>(i)][0] - splitOscillatorExact(p, (i + 1) * h)[0]));
+  return e;
 }
 
 }  // namespace hstsim::coupling::fsi

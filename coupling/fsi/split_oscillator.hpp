@@ -108,5 +108,8 @@ SplitRun runSplitOscillator(const SplitOscillatorParameters& p, LoadApplication 
 std::array<double, 4> splitOscillatorExact(const SplitOscillatorParameters& p, double t);
 // The trapezoidal rule (Newmark average acceleration) on the monolithic system: n steps of h.
 std::array<double, 4> splitOscillatorTrapezoidal(const SplitOscillatorParameters& p, double h, int n);
+// Largest |x1 − x1_exact| of the explicit split run with predictor λ over [0, T] (steps of h):
+// the accuracy measure of the order study (tests and bench/fsi_relaxation_study).
+double splitOscillatorExplicitError(const SplitOscillatorParameters& p, LoadApplication application, double lambda, double h, double T);
 
 }  // namespace hstsim::coupling::fsi

@@ -21,15 +21,6 @@ FsiCouplingConfig explicitScheme(double lambda) {
   return c;
 }
 
-// Largest |x1 − x1_exact| over the run.
-double maxError(const SplitOscillatorParameters& p, LoadApplication a, double lambda, double h, double T) {
-  const int n = static_cast<int>(std::lround(T / h));
-  const SplitRun r = runSplitOscillator(p, a, Integration::kExact, explicitScheme(lambda), h, n);
-  double e = 0;
-  for (int i = 0; i < n; ++i) e = std::max(e, std::abs(r.states[static_cast<std::size_t>(i)][0] - splitOscillatorExact(p, (i + 1) * h)[0]));
-  return e;
-}
-
 }  // namespace
 
 TEST(FsiPredictor, NyquistGainIsOnePlusTwoLambda) {
@@ -85,7 +76,7 @@ TEST(FsiSplitOscillator, OrderOfAccuracyDependsOnHowTheLoadIsApplied) {
   const Case cases[] = {{LoadApplication::kHeld, 0.0, 1}, {LoadApplication::kHeld, 0.5, 2}, {LoadApplication::kHeld, 1.0, 1},
                         {LoadApplication::kEndOfStep, 0.0, 1}, {LoadApplication::kEndOfStep, 0.5, 1}, {LoadApplication::kEndOfStep, 1.0, 2}};
   for (const Case& c : cases) {
-    const double e1 = maxError(p, c.a, c.lambda, 0.01, T), e2 = maxError(p, c.a, c.lambda, 0.005, T);
+    const double e1 = splitOscillatorExplicitError(p, c.a, c.lambda, 0.01, T), e2 = splitOscillatorExplicitError(p, c.a, c.lambda, 0.005, T);
     const double order = std::log2(e1 / e2);
     EXPECT_NEAR(order, c.order, 0.2) << (c.a == LoadApplication::kHeld ? "held" : "end-of-step") << " lambda " << c.lambda << ": errors " << e1
                                      << ", " << e2;

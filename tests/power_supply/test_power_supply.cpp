@@ -36,6 +36,15 @@ PowerSupplyConfig read(const std::string& body) {
   return c.power_supply;
 }
 
+// One collecting pantograph on track 0 drawing `power` (W) at `chainage` (m).
+PantographInput collecting(const std::string& name, double chainage, double power) {
+  PantographInput p;
+  p.name = name;
+  p.chainage = chainage;
+  p.load = {power, true};
+  return p;
+}
+
 LineConductorsConfig libraryLine() {
   return read("  include: library/power_2x25kv_at.yaml\n  start: 0\n  end: 1000\n  substations: [{name: s, chainage: 0}]\n").line;
 }
@@ -313,10 +322,7 @@ TEST(MulticonductorLine, OneTrainFromAnIdealSourceMatchesTheKronReducedLoopImped
   // network's solve, 1e-9 relative to the drop).
   PowerSupplyConfig cfg = read(oneTrackIdeal(20000) + "  load: {model: constant_current, limitation: false}\n");
   TractionNetwork net(cfg);
-  PantographInput p;
-  p.name = "t/1";
-  p.chainage = 15000;
-  p.load = {20e6, true};
+  const PantographInput p = collecting("t/1", 15000, 20e6);
   net.setPantographs({p});
   net.solve(0.0, true);
   const ComplexMatrix& z = net.lineImpedance();
@@ -354,10 +360,7 @@ TEST(MulticonductorLine, IdealAutotransformersConfineTheRailCurrentToTheTrainsCe
     s += "    - {chainage: " + std::to_string(x) + ", leakage_resistance: 1.0e-7, leakage_reactance: 1.0e-7, magnetising_resistance: 1.0e9, magnetising_reactance: 1.0e9}\n";
   s += "  load: {model: constant_current, limitation: false}\n";
   TractionNetwork net(read(s));
-  PantographInput p;
-  p.name = "t/1";
-  p.chainage = 15000;
-  p.load = {20e6, true};
+  const PantographInput p = collecting("t/1", 15000, 20e6);
   net.setPantographs({p});
   net.solve(0.0, true);
   const double i = 800;
@@ -482,10 +485,7 @@ TEST(MulticonductorLine, RefactorisationKeepsTheSymbolicAnalysisAndDoesNotAlloca
 TEST(MulticonductorLine, IsolatedTrainsAreErrors) {
   const PowerSupplyConfig cfg = read(libraryNetwork("[{name: s, chainage: 0}, {name: s2, chainage: 30000}]") + "  neutral_sections: [{start: 14000, end: 14400}]\n");
   TractionNetwork n(cfg);
-  PantographInput a;
-  a.name = "a/1";
-  a.chainage = 14200;
-  a.load = {18e6, true};
+  const PantographInput a = collecting("a/1", 14200, 18e6);
   n.setPantographs({a});
   try {
     n.solve(12.5, true);
@@ -506,10 +506,7 @@ TEST(MulticonductorLine, ConstantPowerCollapseIsReportedWithTimeAndTrain) {
   // the load flow reports the train and the time; with it the train is limited and it converges.
   PowerSupplyConfig cfg = read(libraryNetwork() + "  load: {limitation: false}\n");
   TractionNetwork n(cfg);
-  PantographInput a;
-  a.name = "heavy/1";
-  a.chainage = 28000;
-  a.load = {120e6, true};
+  const PantographInput a = collecting("heavy/1", 28000, 120e6);
   n.setPantographs({a});
   try {
     n.solve(42.0, true);
