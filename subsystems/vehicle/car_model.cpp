@@ -303,10 +303,15 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     du = add(add(F.de, cross(F.ddtheta, rel)), add(rateT(i), cross(attachRate(i), P)));
     if (j >= 0) u = add(u, flex->elastic(j, eta)), du = add(du, flex->elastic(j, deta));
   };
-  auto applyForce = [&](int i, const Vec3& P, int j, const Vec3& force_car) {
+  // A two-point element's force acts on both bodies along one line, through the midpoint of its
+  // deflected ends: `shift` moves the body's point of application from its attachment point to
+  // that midpoint (±d/2, car-frame axes). Without it the pair (F at one end, −F at the other)
+  // would carry the spurious couple d × F — with the vertical preloads, the weight of a body
+  // shifted sideways on its suspension would not reach the wheels (the P-Δ moment).
+  auto applyForce = [&](int i, const Vec3& P, int j, const Vec3& force_car, const Vec3& shift) {
     const CarWorkspace::Frame& F = ws.frames[i];
     const Vec3 f = sub(force_car, cross(F.dtheta, force_car));
-    const Vec3 arm = add(P, cross(attachRot(i), P));
+    const Vec3 arm = add(add(P, cross(attachRot(i), P)), sub(shift, cross(F.dtheta, shift)));
     const Vec3 m = cross(arm, f);
     auto& l = ws.suspension_load[i];
     for (int k = 0; k < 3; ++k) l[k] += f[k], l[3 + k] += m[k];
@@ -375,8 +380,8 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
       case ElementType::kAntiRollBar:
       case ElementType::kTorsionSpring: break;
     }
-    applyForce(e.upper, e.p_upper, e.flex_upper, F);
-    applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F));
+    applyForce(e.upper, e.p_upper, e.flex_upper, F, scale(-0.5, d));
+    applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F), scale(0.5, d));
   }
 
   if (external)
