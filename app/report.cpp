@@ -221,6 +221,12 @@ class RunningSafety {
       w = {*it, where, t_(row, 0), s_(row, 0)};
     }
   }
+  // A value known at an instant between output rows (the derailment record: the run's rows end
+  // at or before it, so the series may not reach the value that ended the run).
+  void considerEvent(const std::string& index, double value, const std::string& where, double time, double chainage) {
+    Worst& w = worst_[index];
+    if (w.where.empty() || value > w.value) w = {value, where, time, chainage};
+  }
   nlohmann::json report(double axle_load_N, const SafetyGeometry& g) const {
     // The limits, with their sources (shared/reference/vehicle_wheel_rail.md §7; [seen] / [recall]
     // as marked there).
@@ -403,6 +409,13 @@ nlohmann::json carsReport(const io::ResultsReader& r, const CaseConfig& cfg, con
         for (double& v : x) v = std::abs(v);
         safety.consider(what, x, 0, names[static_cast<std::size_t>(k)]);
       }
+    }
+    // A derailment of this car ended the run: its record's value enters the index it exceeded.
+    if (r.hasAttribute("derailment_car") && r.attribute("derailment_car") + "/" == p) {
+      const std::string kind = r.attribute("derailment_kind");
+      const std::string where = r.attribute("derailment_wheelset") + (kind == "wheel_lift" ? "_" + r.attribute("derailment_wheel") : std::string());
+      safety.considerEvent(kind == "wheel_lift" ? "wheel_lift" : "lateral_displacement", std::abs(r.numericAttribute("derailment_value_m")), where,
+                           r.numericAttribute("derailment_time_s"), r.numericAttribute("derailment_chainage_m"));
     }
     // EN 14067-6 crosswind criterion (aerodynamics.md §3) when the run had wind on the cars: per
     // bogie the mean ΔQ/Q0 of its windward wheels after the crosswind low-pass, the max over the run.
