@@ -133,6 +133,11 @@ double CwcEvaluator::operator()(double speed, double direction, double U) const 
   const double t_from = quasi ? c.simulation.start_time + settings_.duration - settings_.window : c.simulation.start_time + c.running_evaluation.skip;
   for (std::int64_t k = 0; k < plan.total; ++k) {
     sch.step();
+    // A derailment (a windward wheel lifted past its flange height: the car overturns) ends
+    // the run as it does in `hstsim run`; the wheel has unloaded fully, ΔQ/Q0 = 1, so the
+    // point is above any criterion < 1 and the bisection goes on below it. Stepping on would
+    // integrate a car rolling over its rails, outside what the contact model describes.
+    if (stopRequest(sch)) return std::numeric_limits<double>::infinity();
     if ((k + 1) % every != 0 || sch.time() < t_from - 1e-9 * H) continue;
     for (std::size_t i = 0; i < cars.size(); ++i) {
       const vehicle::Car& car = *cars[i];

@@ -30,6 +30,14 @@ namespace hstsim::app {
 
 namespace fs = std::filesystem;
 
+std::optional<StopRequest> stopRequest(const Scheduler& sch) {
+  std::optional<StopRequest> first;
+  for (const Component* c : sch.components())
+    if (const auto* source = dynamic_cast<const StopSource*>(c))
+      if (auto r = source->stopRequest(); r && (!first || r->time < first->time)) first = std::move(r);
+  return first;
+}
+
 namespace {
 
 std::atomic<int> g_signal{0};
@@ -80,15 +88,6 @@ double peakMemoryMiB() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
-
-// The earliest stop request of any component (a derailment), or none.
-std::optional<StopRequest> stopRequest(const Scheduler& sch) {
-  std::optional<StopRequest> first;
-  for (const Component* c : sch.components())
-    if (const auto* source = dynamic_cast<const StopSource*>(c))
-      if (auto r = source->stopRequest(); r && (!first || r->time < first->time)) first = std::move(r);
-  return first;
 }
 
 // The macro-step loop shared by fresh and restarted runs.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/case_config.hpp"
+#include "hstsim/core/cosim.hpp"
 
 namespace hstsim::app {
 
@@ -32,6 +33,9 @@ int restart(const std::filesystem::path& dir, int threads, bool progress);
 
 // True when the folder's results say the run completed (false for a file cut short by a kill).
 bool runCompleted(const std::filesystem::path& dir);
+// The earliest stop request of any of the scheduler's components (a derailment), or none.
+std::optional<StopRequest> stopRequest(const Scheduler& sch);
+
 // Writes `text` to a temporary file, fsyncs it and renames it over `path` (then fsyncs the
 // folder): readers see the old file or the new one, never a part. IoError on failure.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);

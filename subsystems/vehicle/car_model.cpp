@@ -303,11 +303,14 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     du = add(add(F.de, cross(F.ddtheta, rel)), add(rateT(i), cross(attachRate(i), P)));
     if (j >= 0) u = add(u, flex->elastic(j, eta)), du = add(du, flex->elastic(j, deta));
   };
-  // A two-point element's force acts on both bodies along one line, through the midpoint of its
-  // deflected ends: `shift` moves the body's point of application from its attachment point to
-  // that midpoint (±d/2, car-frame axes). Without it the pair (F at one end, −F at the other)
-  // would carry the spurious couple d × F — with the vertical preloads, the weight of a body
-  // shifted sideways on its suspension would not reach the wheels (the P-Δ moment).
+  // A two-point element is massless: its two end forces F and −F act at one point, the midpoint
+  // of its deflected ends, so that it exerts no net moment on the car (angular momentum is
+  // conserved). `shift` moves the body's point of application from its attachment point to that
+  // midpoint (car-frame axes). With F at one end and −F at the other the pair would carry the
+  // couple (span + d) × F: with the vertical preloads the weight of a carbody shifted sideways
+  // on its suspension would not reach the wheels (the P-Δ moment), and the air springs' shear
+  // force would roll the car through their 0.2 m height. Putting the couple at the midpoint
+  // shares the element's end moment equally between its two bodies (a symmetric shear element).
   auto applyForce = [&](int i, const Vec3& P, int j, const Vec3& force_car, const Vec3& shift) {
     const CarWorkspace::Frame& F = ws.frames[i];
     const Vec3 f = sub(force_car, cross(F.dtheta, force_car));
@@ -380,8 +383,14 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
       case ElementType::kAntiRollBar:
       case ElementType::kTorsionSpring: break;
     }
-    applyForce(e.upper, e.p_upper, e.flex_upper, F, scale(-0.5, d));
-    applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F), scale(0.5, d));
+    // Both end forces through the midpoint of the deflected ends (car frame): the element's
+    // nominal span (an air spring is 0.2 m tall) plus its deflection d.
+    const CarBody& bu = d_.bodies[e.upper];
+    const CarBody& bl = d_.bodies[e.lower];
+    const Vec3 span{bu.x0 + e.p_upper[0] - bl.x0 - e.p_lower[0], e.p_upper[1] - e.p_lower[1], bu.height + e.p_upper[2] - bl.height - e.p_lower[2]};
+    const Vec3 half = scale(0.5, add(span, d));
+    applyForce(e.upper, e.p_upper, e.flex_upper, F, scale(-1.0, half));
+    applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F), half);
   }
 
   if (external)

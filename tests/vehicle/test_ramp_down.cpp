@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -98,23 +99,34 @@ TEST(RampDown, AtTheCarsOwnBackToBackNoHuntingBelow250MetresPerSecond) {
   const auto type = vehicle_test::readCarType("cases/library/vehicle_crh380a.yaml");
   const vh::CarModel model(vh::describeCar(type), contact);
   // From 250 m/s with an 8 mm kick, 25 s: down to 200 m/s.
-  const auto [speed, y] = rampDown(model, 250.0, 8e-3, 12500);
-  const double v_nl = vh::rampDownCriticalSpeed(speed, y, 500, 1e-4, 2500);
+  const double kick = 8e-3, threshold = 1e-4;
+  const auto [speed, y] = rampDown(model, 250.0, kick, 12500);
   const wr::LinearVehicleContact lin(contact, 3e-3);
   const vh::CarModel linear_model(vh::describeCar(type), lin);
   const double v_lin = vh::linearCriticalSpeed(linear_model, 20.0, 300.0, 10.0, 0.5);
-  double late = 0.0;  // the largest wheelset displacement over the last 20 s
+  // The settling time of the kick, from the linear analysis (not a tuned number): the slowest
+  // lateral mode at the top speed (the carbody's lateral sway, ζ ≈ 0.16 at 0.55 Hz) decays at
+  // σ = ζ·2πf, so a stable car's 8 mm kick is below the 0.1 mm threshold after ln(kick/threshold)/σ
+  // (≈ 8 s; a hunting cycle is sustained past it). The wheelsets' own modes decay faster.
+  const vh::StabilityResult top = vh::linearStability(linear_model, 250.0);
+  const double sigma = top.least_damped.damping_ratio * 2 * M_PI * top.least_damped.frequency;
+  ASSERT_GT(sigma, 0.0);
+  const int settle = static_cast<int>(std::ceil(std::log(kick / threshold) / sigma / 2e-3));
+  ASSERT_LT(settle, 7500);  // leaves at least 10 s of the ramp to judge
+  const double v_nl = vh::rampDownCriticalSpeed(speed, y, 500, threshold, settle);
+  double late = 0.0;  // the largest wheelset displacement after the settling time
   for (const auto& w : y)
-    for (std::size_t k = 2500; k < w.size(); ++k) late = std::max(late, std::abs(w[k]));
-  std::printf("1353 mm: largest wheelset displacement over the last 20 s %.2e m; ramp-down critical speed %s; linear (λe at 3 mm) %s\n",
-              late, v_nl > 0 ? std::to_string(v_nl).c_str() : "none above 200 m/s",
-              v_lin > 0 ? std::to_string(v_lin).c_str() : "none below 300 m/s");
-  // The kick dies out: after the 5 s settling no wheelset oscillates by 0.1 mm, so the method
-  // finds no hunting and the car does not hunt at the start; and independently of the
-  // criterion's windows: after 5 s no wheelset is displaced by as much as the threshold.
-  EXPECT_FALSE(vh::rampDownHuntsAtStart(y, 500, 1e-4, 2500));
+    for (std::size_t k = static_cast<std::size_t>(settle); k < w.size(); ++k) late = std::max(late, std::abs(w[k]));
+  std::printf("1353 mm: slowest lateral mode at 250 m/s %.3f Hz, zeta %.4f: settling %.2f s; largest wheelset displacement after it %.2e m; "
+              "ramp-down critical speed %s; linear (λe at 3 mm) %s\n",
+              top.least_damped.frequency, top.least_damped.damping_ratio, settle * 2e-3, late,
+              v_nl > 0 ? std::to_string(v_nl).c_str() : "none above 200 m/s", v_lin > 0 ? std::to_string(v_lin).c_str() : "none below 300 m/s");
+  // The kick dies out: after the settling no wheelset oscillates by 0.1 mm, so the method finds
+  // no hunting and the car does not hunt at the start; and independently of the criterion's
+  // windows: after it no wheelset is displaced by as much as the threshold.
+  EXPECT_FALSE(vh::rampDownHuntsAtStart(y, 500, threshold, settle));
   EXPECT_LT(v_nl, 0.0);
-  EXPECT_LT(late, 1e-4);
+  EXPECT_LT(late, threshold);
   // Consistent with the linear analysis: no linear critical speed in its scan up to 300 m/s.
   EXPECT_LT(v_lin, 0.0);
 }

@@ -183,6 +183,48 @@ TEST(RunningSafety, WheelsetLateralForcesBalanceALateralLoad) {
   for (std::size_t w = 0; w < 8; ++w) EXPECT_EQ(st.mean.at("car/wheel_lift")[w], 0.0);  // every wheel in contact
 }
 
+TEST(RunningSafety, RollMomentBalanceOfTheCarIncludesTheWeightOfItsShiftedBodies) {
+  // A lateral force F at the carbody's centre of gravity shifts and rolls the carbody on its
+  // suspension. The roll equilibrium of the whole car about the track centre line at rail level
+  // (x axis; d'Alembert): Σ_w [M_w,x + y_w F_w,z − z_w F_w,y] (the rails' forces on the wheelsets,
+  // at and about each axle centre) − Σ_b m_b g y_b (every body's weight at its displaced centre
+  // of gravity: the P-Δ moment) − z_cb F = Σ_b [I_x,b α_x,b + m_b (y_b a_z,b − z_b a_y,b)].
+  // The suspension's forces are internal and cancel only when each element's pair of end forces
+  // acts along one line; if they act at the undisplaced attachment points the pair carries the
+  // couple d × F and the shifted weight never reaches the wheels (the defect crosswind found).
+  const auto& s = setup();
+  const double F = 40e3;  // N to the left: the carbody shifts ~3 cm, its P-Δ moment ~12 kN·m
+  const auto& bodies = s.model.description().bodies;
+  double worst = 0, pdelta = 0, applied = 0;
+  runWithLoad({s.model.description().carbody}, 1, F, 4.0, [&](const vh::Car& car) {
+    const double fade = car.time() < 1.0 ? 0.5 - 0.5 * std::cos(M_PI * car.time()) : 1.0;
+    const auto q = [&](std::size_t i, int k) { return car.q()(static_cast<hstsim::Index>(6 * i + static_cast<std::size_t>(k))); };
+    const auto a = [&](std::size_t i, int k) { return car.a()(static_cast<hstsim::Index>(6 * i + static_cast<std::size_t>(k))); };
+    double external = 0, inertial = 0, weights = 0;
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const double y = q(i, 1), z = bodies[i].height + q(i, 2);
+      if (bodies[i].wheelset) {
+        const auto& c = car.workspace().contact[w++];
+        external += c.moment[0] + y * c.force[2] - z * c.force[1];
+      }
+      weights -= bodies[i].mass * kG * y;
+      inertial += bodies[i].inertia[0] * a(i, 3) + bodies[i].mass * (y * a(i, 2) - z * a(i, 1));
+      if (static_cast<int>(i) == s.model.description().carbody) external -= z * fade * F;
+    }
+    worst = std::max(worst, std::abs(external + weights - inertial));
+    pdelta = weights, applied = F * (bodies[static_cast<std::size_t>(s.model.description().carbody)].height);
+  });
+  std::printf("lateral load %.0f N: applied roll moment %.1f N*m, weights' moment (P-delta) %.1f N*m, worst balance residual %.3f N*m\n", F, applied, pdelta,
+              worst);
+  // The P-Δ moment is a sizeable share of the applied one (so the check can fail).
+  EXPECT_GT(std::abs(pdelta), 0.1 * applied);
+  // The balance holds to the small-rotation approximations of the model (each body's moment
+  // equation in its own axes, rolled by ≲ 30 mrad: products of rotations with the moments, ≈ 3 %
+  // of a body's moment at most), far below the P-Δ moment the defect loses: 2 % of it.
+  EXPECT_LT(worst, 0.02 * std::abs(pdelta));
+}
+
 TEST(RunningSafety, AWheelsetPushedOverItsFlangeIsADerailmentNotAnError) {
   // A lateral force on the leading wheelset, growing at 200 kN/s, pushes its left flange against
   // the left rail until the wheel climbs: the wheelset passes the contact table's range (12 mm)
