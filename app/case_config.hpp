@@ -499,8 +499,8 @@ struct CaseConfig {
     auto fixedStepFits = [&](const IntegratorSettings& s) { return s.method != IntegrationMethod::kSdirk || multiple(H, s.max_step); };
     v.check(!bridge || track || fixedStepFits(bridge->integrator), "bridge",
             "with bridge.integrator.method sdirk, simulation.macro_step must be a multiple of bridge.integrator.max_step (the fixed step; with a track the girders use track.integrator)");
-    v.check(!catenary || fixedStepFits(catenary->integrator), "catenary",
-            "with catenary.integrator.method sdirk, simulation.macro_step must be a multiple of catenary.integrator.max_step (the fixed step)");
+    v.check(!catenary || catenary->integrator.method != IntegrationMethod::kSdirk || multiple(catenary->advance_interval * H, catenary->integrator.max_step), "catenary",
+            "with catenary.integrator.method sdirk, catenary.advance_interval x simulation.macro_step (the catenary's advance) must be a multiple of catenary.integrator.max_step (the fixed step)");
     v.check(!power_supply || power_supply->interval == 0.0 || (multiple(power_supply->interval, H) && multiple(checkpoint.segment, power_supply->interval)), "power_supply",
             "power_supply.interval must be a multiple of simulation.macro_step, and checkpoint.segment a multiple of it");
     v.check(!longitudinal_train || multiple(H, longitudinal_train->time_step), "longitudinal_train",
@@ -519,6 +519,10 @@ struct CaseConfig {
             "checkpoint.segment must be a multiple of couplings.pantograph_contact.interval macro steps");
     v.check(!catenary || multiple(checkpoint.segment, couplings.pantograph_base.interval * H), "couplings",
             "checkpoint.segment must be a multiple of couplings.pantograph_base.interval macro steps");
+    v.check(!catenary || multiple(checkpoint.segment, catenary->advance_interval * H), "catenary.advance_interval",
+            "checkpoint.segment must be a multiple of catenary.advance_interval macro steps (the catenary's segments begin where it has advanced)");
+    v.check(!catenary || multiple(output.interval, catenary->advance_interval * H), "catenary.advance_interval",
+            "output.interval must be a multiple of catenary.advance_interval macro steps (the catenary's state is recorded where it has advanced)");
   }
 
   // Pantographs on cars (pantographs[].car, issue 15): the car must exist, the mount lie on its
@@ -539,8 +543,6 @@ struct CaseConfig {
       v.check(static_cast<std::size_t>(pc.car) < count, (key + ".car").c_str(),
               "there is no car " + std::to_string(pc.car) + ": the " + (vehicle ? std::string("vehicle is one car (0)") : "train has " + std::to_string(count) + " cars (0 .. " + std::to_string(count - 1) + ")"));
       if (static_cast<std::size_t>(pc.car) >= count) continue;
-      v.check(!track, (key + ".car").c_str(),
-              "a pantograph on a car runs on rigid track for now: leave the track section out (the pantograph on the cars on the flexible line is part of the whole-system case, issue 15)");
       const vehicle::CarTypeConfig* type = nullptr;
       if (vehicle) type = &vehicle->car;
       else

@@ -247,7 +247,18 @@ Simulation::Simulation(const CaseConfig& config, int threads)
 
 void Simulation::initialize() {
   scheduler_.initialize();
-  if (track_) track_->preload(scheduler_.time());
+  if (track_) {
+    const double t0 = scheduler_.time();
+    track_->preload(t0);
+    // The preload lowered the cars onto the deflected rails: the pantographs on their roofs
+    // take the carbodies' static position as their base and are seated again against the wire
+    // (no start transient from the base's sink).
+    if (pantograph_base_) {
+      pantograph_base_->exchange(t0);
+      contact_->seatPantographs(t0);
+      for (auto& p : pantographs_) p->initialize(t0);
+    }
+  }
 }
 
 void Simulation::declareOutputs(OutputRecorder& out) {

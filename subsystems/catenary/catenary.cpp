@@ -1,3 +1,4 @@
+#include <cmath>
 #include "subsystems/catenary/catenary.hpp"
 
 #include <algorithm>
@@ -7,7 +8,7 @@ namespace hstsim::catenary {
 
 Catenary::Catenary(std::string name, const CatenaryConfig& config, const wind::WindField* wind)
     : Component(std::move(name)), model_(config, wind), q_static_(model_.staticEquilibrium()),
-      integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)) {
+      integrator_(std::make_unique<StructuralIntegrator>(this->name(), model_, config.integrator)), advance_interval_(config.advance_interval) {
   for (std::size_t j = 0; j < model_.supportCount(); ++j)
     if (model_.supportHasSteadyArm(j)) arm_supports_.push_back(j);
 }
@@ -21,7 +22,12 @@ void Catenary::beginSegment(double t) {
   integrator_->restart(t);
 }
 
-void Catenary::advance(double t, double h) { integrator_->advanceTo(t + h); }
+void Catenary::advance(double t, double h) {
+  // Every advance_interval macro steps (the integrator's own time is the catenary's state: the
+  // count of pending steps needs no counter of its own, and a checkpoint holds it).
+  if (advance_interval_ > 1 && std::llround((t + h - integrator_->time()) / h) < advance_interval_) return;
+  integrator_->advanceTo(t + h);
+}
 
 double Catenary::contactWireUplift(double x) const {
   return model_.contactWirePosition(x, displacement()).z() - model_.contactWirePosition(x, q_static_).z();

@@ -58,6 +58,7 @@ class Catenary final : public Component, public FieldSource {
   Vector q_static_;
   std::unique_ptr<StructuralIntegrator> integrator_;
   std::vector<std::size_t> arm_supports_;
+  int advance_interval_ = 1;
   int series_arm_ = -1, series_mid_ = -1, series_dropper_ = -1, series_slack_ = -1;
   std::vector<double> row_;
 };

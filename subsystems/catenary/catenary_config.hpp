@@ -308,6 +308,10 @@ struct CatenaryConfig {
   // wires are straight along x, so they are decoupled from the bending DOFs; without friction
   // they only cost time (a fifth of the DOFs).
   bool axial_dofs = true;
+  // Macro steps per catenary advance: in a case whose macro step is set by a faster subsystem
+  // (the cars on the flexible track at 0.1 ms) the catenary integrates once every this many
+  // macro steps over their sum (its inputs held over it), at the step it is validated at.
+  int advance_interval = 1;
   DampingConfig damping;
   bool gravity = true;
   double gravity_acceleration = 9.81; // m/s²
@@ -352,6 +356,9 @@ struct CatenaryConfig {
             "length must be shorter than the shortest span (stitch wires may not overlap)");
     v.section("anchoring", anchoring, {"", "Ends of the wires"});
     v.optional("element_length", element_length, {"m", "Target element length (nodes at every dropper and support)"}, s::positive());
+    v.optional("advance_interval", advance_interval,
+               {"-", "Macro steps per catenary advance: the catenary integrates once every this many macro steps, over their sum, with the contact loads of the latest exchange (1 = every macro step)"},
+               s::between(1, 1000));
     v.optional("axial_dofs", axial_dofs, {"-", "Model the wires' axial displacement (needed for contact friction; decoupled from bending otherwise)"});
     v.section("damping", damping, {"", "Structural damping of the wires"});
     v.optional("gravity", gravity, {"-", "Gravity on (shape-finding and static equilibrium under dead load)"});

@@ -3,6 +3,7 @@
 // bitwise the same results on 1 and 2 threads; the run writes the base motion and force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -39,4 +40,52 @@ TEST(PantographOnCarCli, RestartsBitwiseAndIsIndependentOfTheThreadCount) {
   EXPECT_GT(base.col(0).cwiseAbs().maxCoeff(), 1e-5);
   EXPECT_NEAR(base(0, 1), 0.1, 0.01);
   EXPECT_GT(force.col(0).minCoeff(), 0.0);
+}
+
+// The whole system (issue 15): the pantograph on the 4th car of the 8-car EMU on the flexible slab
+// track on the viaduct, under the catenary (cases/whole_system), 60 ms. The track's static preload
+// lowers the cars onto the deflected rails; the pantograph's base then takes the carbody's static
+// position and the pantograph is seated again, so that at t0 the base is exactly at the mount point
+// of the sunk carbody and the strip presses with its static force. Over the run the base follows
+// the carbody (the exchange holds the carbody's motion at the start of each 0.1 ms macro step), and
+// the run restarts bitwise after kill -9 and is the same on 2 threads.
+TEST(PantographOnCarCli, OnTheFlexibleViaductTheBaseSitsOnTheSunkCarbodyAndTheRunRestartsBitwise) {
+  const std::string whole = "../../cases/whole_system/crh380a_8car_viaduct_catenary_350kmh.yaml";
+  const std::string set = " --set simulation.duration=0.06 --set checkpoint.interval=0.02";
+  const fs::path ref = scratch("whole_ref"), killed = scratch("whole_killed"), two = scratch("whole_two");
+  const auto r = runHstsim("run " + whole + set + " -q --threads 1 -o '" + ref.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const hstsim::io::ResultsReader res(ref / "results.h5");
+  const Eigen::MatrixXd base = res.read("pantograph/base_motion"), body = res.read("multibody_train/car_4/body_displacement");
+  const Eigen::MatrixXd force = res.read("pantograph/contact_force");
+  // Mount x = −8.75 m from the carbody's CoG, y = 0: z_mount = z + φ·0 − θ·(−8.75).
+  auto mount = [&](Eigen::Index k) { return body(k, 2) + 8.75 * body(k, 4); };
+  // t0: the same state, bitwise up to the one product; and sunk (a rigid track gives exactly 0;
+  // here the rails deflect ≈ 1.3 mm and the girders ≈ 0.8 mm under the train).
+  EXPECT_NEAR(base(0, 0), mount(0), 1e-15);
+  EXPECT_LT(base(0, 0), -1e-4);
+  // Seated: the pantograph in static equilibrium against the wire (the seating iterates to
+  // 1e-12 m): the strip's force is the base's force on the lowest stage plus the aerodynamic
+  // uplift at 97.22 m/s (cases/library/pantograph_dsa380.yaml: F = 0.012312 v² + 0.00612 v − 0.2),
+  // and the base's force is the static uplift 70 N plus the lowest stage's 0.1 N/m spring over
+  // its static stroke (< 0.1 m: < 0.01 N).
+  const Eigen::MatrixXd base_force = res.read("pantograph/base_force");
+  const double v = 97.2222222222222, f_aero = 0.012312 * v * v + 0.00612 * v - 0.2;
+  EXPECT_NEAR(force(0, 0), base_force(0, 0) + f_aero, 1e-9 * force(0, 0));
+  EXPECT_NEAR(base_force(0, 0), 70.0, 0.01);
+  // Every row: the base lags the carbody by at most one macro step: |Δ| ≤ max|ż_mount|·h, the
+  // rate from the 1 ms output rows (×2 for the rate's variation within a row).
+  double rate = 0, worst = 0;
+  for (Eigen::Index k = 1; k < base.rows(); ++k) rate = std::max(rate, std::abs(mount(k) - mount(k - 1)) / 1e-3);
+  for (Eigen::Index k = 0; k < base.rows(); ++k) worst = std::max(worst, std::abs(base(k, 0) - mount(k)));
+  EXPECT_GT(rate, 0.0);
+  EXPECT_LE(worst, 2.0 * rate * 1e-4);
+  // kill -9 at step 300, between the checkpoints at 200 and 400.
+  EXPECT_EQ(runHstsim("run " + whole + set + " -q --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=300").code, 137);
+  const auto kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  const auto t2 = runHstsim("run " + whole + set + " -q --threads 2 -o '" + two.string() + "'");
+  ASSERT_EQ(t2.code, 0) << t2.err;
+  expectIdenticalResults(ref / "results.h5", two / "results.h5");
 }
