@@ -288,7 +288,7 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
-    v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires, cars)"});
+    v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires, cars, the viaduct's deck)"});
     v.optionalSection("aerodynamics", aerodynamics,
                       {"", "Quasi-steady aerodynamic loads on the cars from the wind (coefficient tables per car position, coupling/aero_car); needs wind and vehicle or multibody_train"});
     v.optionalSection("power_supply", power_supply,
@@ -305,6 +305,31 @@ struct CaseConfig {
     v.check(!fsi || std::none_of(pantographs.begin(), pantographs.end(), [](const auto& p) { return p.car >= 0; }), "fsi",
             "the fluid-structure coupling and pantographs on the cars both write the cars' attached loads: not together yet");
     v.check(!sprung_masses || track.has_value(), "sprung_masses", "the sprung masses run on the track's rails: needs track");
+    if (bridge && bridge->wind) {
+      // The deck's wind loads (coupling/aero_deck) sample the case's one wind field at the deck's
+      // height over the whole deck and the whole run.
+      v.check(wind.has_value(), "bridge.wind", "the deck's wind loads sample the case's wind field: the case needs a wind section");
+      v.check(!track, "bridge.wind",
+              "wind on the deck is not available with a track yet (there the girders belong to the track structure, coupling/track): leave bridge.wind out");
+      v.check(!earthquake, "bridge.wind",
+              "wind on the deck together with an earthquake is not available yet (the relative air velocity needs the deck's absolute velocity): leave one out");
+      if (wind && wind->turbulence && !track) {
+        const auto& t = *wind->turbulence;
+        double deck_end = bridge->start;
+        for (double span : bridge->spans) deck_end += span;
+        const double t1 = t.start + t.spacing * static_cast<double>(t.pointCount() - 1);
+        v.check(t.start <= bridge->start && t1 >= deck_end, "wind",
+                "wind.turbulence must cover the deck: start <= " + slab::detail::num(bridge->start) + " m and start + length >= " + slab::detail::num(deck_end) + " m");
+        v.check(t.duration >= simulation.start_time + simulation.duration, "wind",
+                "wind.turbulence.duration must be at least the run's end time (start_time + duration): the series is periodic");
+        const auto [lo, hi] = std::minmax_element(t.heights.begin(), t.heights.end());
+        v.check(t.heights.empty() || (bridge->wind->deck_height >= *lo && bridge->wind->deck_height <= *hi), "bridge.wind.deck_height",
+                "the deck samples the turbulence at deck_height = " + slab::detail::num(bridge->wind->deck_height) +
+                    " m: it must lie within wind.turbulence.heights (each level has its own intensity and length scale; list the deck's height as a level)");
+      }
+    }
+    v.check(!(wind && bridge && !track && !bridge->wind), "bridge",
+            "the case has wind and a viaduct: give bridge.wind (the deck section's height and coefficients), so that the deck feels the same air as the rest");
     if (track) {
       const int loads = int(train.has_value()) + int(sprung_masses.has_value()) + int(vehicle.has_value()) + int(multibody_train.has_value());
       v.check(loads == 1, "track",

@@ -646,6 +646,23 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
     // earthquake formulations, relative to the fixed ground without one).
     if (has("bridge/midspan_lateral_displacement"))
       b["max_lateral_displacement_m"] = maxAbs(r.read("bridge/midspan_lateral_displacement").reshaped());
+    // The deck in the wind (bridge.wind, coupling/aero_deck): per span the lateral response at
+    // midspan and the resultant wind load, mean and extreme over the run.
+    if (has("deck_wind/span_load") && has("bridge/midspan_lateral_acceleration")) {
+      const Eigen::MatrixXd uy = r.read("bridge/midspan_lateral_displacement"), ay = r.read("bridge/midspan_lateral_acceleration");
+      const Eigen::MatrixXd rx = r.read("bridge/midspan_twist"), f = r.read("deck_wind/span_load");
+      nlohmann::json w = nlohmann::json::array();
+      for (Eigen::Index s = 0; s < uy.cols(); ++s)
+        w.push_back({{"span", s + 1},
+                     {"mean_lateral_displacement_m", uy.col(s).mean()},
+                     {"max_lateral_displacement_m", maxAbs(uy.col(s))},
+                     {"max_lateral_acceleration_m_s2", maxAbs(ay.col(s))},
+                     {"max_twist_rad", maxAbs(rx.col(s))},
+                     {"mean_lateral_load_N", f.col(3 * s).mean()},
+                     {"max_lateral_load_N", maxAbs(f.col(3 * s))},
+                     {"mean_vertical_load_N", f.col(3 * s + 1).mean()}});
+      b["wind"] = {{"spans", w}};
+    }
     j["bridge"] = b;
   }
   // Earthquake: the ground motion the supports saw (max over supports and output rows).
@@ -738,6 +755,17 @@ std::string formatReport(const nlohmann::json& j) {
     if (b.contains("max_bearing_force_N")) {
       std::snprintf(line, sizeof line, "  max dynamic bearing force %.1f kN\n", 1e-3 * b["max_bearing_force_N"].get<double>());
       o << line;
+    }
+    if (b.contains("wind")) {
+      o << "bridge deck wind (midspan; loads per span, +y left):\n"
+           "  span   lateral mean/max [mm]   lateral accel max [m/s2]   twist max [mrad]   lateral load mean/max [kN]   lift mean [kN]\n";
+      for (const auto& s : b["wind"]["spans"]) {
+        std::snprintf(line, sizeof line, "  %4d   %10.3f / %8.3f   %24.4f   %16.4f   %12.1f / %11.1f   %14.1f\n", s["span"].get<int>(),
+                      1e3 * s["mean_lateral_displacement_m"].get<double>(), 1e3 * s["max_lateral_displacement_m"].get<double>(),
+                      s["max_lateral_acceleration_m_s2"].get<double>(), 1e3 * s["max_twist_rad"].get<double>(), 1e-3 * s["mean_lateral_load_N"].get<double>(),
+                      1e-3 * s["max_lateral_load_N"].get<double>(), 1e-3 * s["mean_vertical_load_N"].get<double>());
+        o << line;
+      }
     }
   }
   if (j.contains("earthquake") && j["bridge"].contains("max_lateral_displacement_m")) {

@@ -103,6 +103,10 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     train_ = std::make_unique<moving_loads::MovingLoadTrain>("train", *config_.train);
     bridge_ = std::make_unique<bridge::Viaduct>("bridge", *config_.bridge);
     if (config_.earthquake) bridge_->setGroundMotion(groundExcitation(*config_.earthquake));
+    // The deck in the case's wind (coupling/aero_deck): a load of the deck's own residual.
+    if (config_.bridge->wind)
+      deck_wind_ = std::make_unique<coupling::DeckWind>(*bridge_, *config_.bridge->wind, *wind_,
+                                                        coupling::trainOnDeck(*config_.train, config_.simulation.start_time));
     axle_loads_ = std::make_unique<coupling::AxleLoadsOnDeck>("axle_loads", config_.couplings.axle_loads.interval,
                                                               config_.couplings.axle_loads.predictor_lambda, *train_, *bridge_);
     // Gauss–Seidel order: the train moves first, so the deck integrates with the newest loads.
@@ -254,6 +258,7 @@ void Simulation::declareOutputs(OutputRecorder& out) {
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
   if (aero_loads_) aero_loads_->declareOutputs(out);
+  if (deck_wind_) deck_wind_->outputs.declareOutputs(out);
   if (fsi_) {
     std::vector<std::string> cols;
     for (std::size_t i = 0; i < vehicle_->carCount(); ++i)
@@ -270,6 +275,7 @@ void Simulation::recordOutputs(OutputRecorder& out) {
   out.record(time_series_, t);
   for (Component* c : scheduler_.components()) c->recordOutputs(out);
   if (aero_loads_) aero_loads_->recordOutputs(out);
+  if (deck_wind_) deck_wind_->outputs.recordOutputs(out);
   if (fsi_) {
     const Vector& f = fsi_->fluidLoads();
     const Vector& h = fsi_->handedLoads();

@@ -6,6 +6,7 @@
 
 #include "app/case_config.hpp"
 #include "coupling/aero_car/aero_loads_on_cars.hpp"
+#include "coupling/aero_deck/deck_wind_loads.hpp"
 #include "coupling/fsi/cars_interface.hpp"
 #include "coupling/fsi/fsi_coupling.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
@@ -103,6 +104,7 @@ class Simulation {
   std::unique_ptr<train::MultibodyTrain> multibody_train_;
   std::vector<std::unique_ptr<coupling::AeroCoefficientTable>> aero_tables_;  // head, middle, tail (as given)
   std::unique_ptr<coupling::AerodynamicLoadsOnCars> aero_loads_;
+  std::unique_ptr<coupling::DeckWind> deck_wind_;  // wind on the viaduct's deck (bridge.wind)
   Scheduler scheduler_;
   int time_series_ = -1;
 };

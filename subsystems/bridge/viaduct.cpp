@@ -376,7 +376,8 @@ std::size_t ViaductModel::elementAt(double x) const {
   return span_first_element_[s] + static_cast<std::size_t>(k);
 }
 
-void ViaductModel::appliedLoad(double t, VectorCRef, VectorCRef, Vector& f) const {
+void ViaductModel::appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const {
+  if (state_load_) state_load_->addLoad(t, q, v, f);
   const double lo = deckStart(), hi = deckEnd();
   for (const DeckLoad& l : loads_) {
     const double x = l.positionAt(t);
@@ -449,6 +450,26 @@ void ViaductModel::initialState(double t, Vector& q, Vector& v) const {
   if (lu.info() != Eigen::Success) throw InputError("bridge: the stiffness matrix is singular (no quasi-static initial state)");
   q = lu.solve(Vector(-(K_fg_ * ug)));
   v = lu.solve(Vector(-(K_fg_ * vg)));
+}
+
+void ViaductModel::staticEquilibrium(double t, Vector& q) const {
+  if (!state_load_) return;
+  Eigen::SparseLU<SparseMatrix> lu(K_);
+  if (lu.info() != Eigen::Success) throw InputError("bridge: the stiffness matrix is singular (no static equilibrium under the deck's wind)");
+  // K q = f_s(q): the static load depends on q only through the twist in the angle of attack
+  // (and the clip); its derivative (the aerodynamic stiffness ½ρU²B²C_M′ per length) is small
+  // next to the girder's torsional stiffness, so the fixed-point iteration contracts fast. No
+  // convergence means static divergence at this wind speed: a result the case must not hide.
+  Vector f(dofCount());
+  for (int it = 0; it < 200; ++it) {
+    f.setZero();
+    state_load_->addStaticLoad(t, q, f);
+    const Vector next = lu.solve(f);
+    const double change = (next - q).lpNorm<Eigen::Infinity>(), size = next.lpNorm<Eigen::Infinity>();
+    q = next;
+    if (change <= 1e-14 * size || size == 0.0) return;
+  }
+  throw SolverError("bridge", t, 0, "the static equilibrium under the deck's mean wind did not converge in 200 fixed-point iterations (torsional divergence of the deck?)");
 }
 
 Index ViaductModel::midspanDof(std::size_t span, int d) const { return midspan_dofs_.at(span).at(d); }
@@ -554,6 +575,7 @@ void Viaduct::initialize(double t0) {
   // may be under way already: the kept filter pads start before the record).
   Vector q, v;
   model_.initialState(t0, q, v);
+  model_.staticEquilibrium(t0, q);  // under the deck's mean wind, if it has one
   integrator_->reinit(t0, q, v, integrator_->consistentAcceleration(t0, q, v));
 }
 
@@ -580,6 +602,12 @@ void Viaduct::declareOutputs(OutputRecorder& out) {
   series_uy_ = out.declare({p + "midspan_lateral_displacement", "m", "Lateral displacement of the girder axis at each midspan", spans});
   series_bearing_ = out.declare({p + "bearing_force", "N",
                                  "Vertical force of each bearing pair (compression positive, dynamic part about the self-weight equilibrium)", bearings});
+  if (model_.stateLoad()) {
+    // The deck in the wind: its lateral motion and twist (the wind loads themselves are the
+    // deck-wind coupling's series, deck_wind/...).
+    series_ay_ = out.declare({p + "midspan_lateral_acceleration", "m/s^2", "Lateral acceleration of the girder axis at each midspan (+y = left)", spans});
+    series_roll_ = out.declare({p + "midspan_twist", "rad", "Rotation of the girder about its axis at each midspan (right-handed about +x: the +y edge up)", spans});
+  }
   if (model_.hasGroundMotion()) {
     std::vector<std::string> sup;
     for (std::size_t j = 0; j <= model_.spanCount(); ++j) {
@@ -619,6 +647,10 @@ void Viaduct::recordOutputs(OutputRecorder& out) {
   out.record(series_uz_, midspan(q, 2, 0));
   out.record(series_az_, midspan(a, 2, 2));
   out.record(series_uy_, midspan(q, 1, 0));
+  if (series_ay_ >= 0) {
+    out.record(series_ay_, midspan(a, 1, 2));
+    out.record(series_roll_, midspan(q, 3, 0));
+  }
   for (std::size_t b = 0; b < model_.bearingCount(); ++b) row_[b] = model_.bearingVerticalForce(b, q, v, t);
   out.record(series_bearing_, std::span<const double>(row_.data(), model_.bearingCount()));
   if (series_ground_d_ >= 0) {

@@ -90,6 +90,22 @@ struct SpanRange {
 // window is the whole viaduct.
 SpanRange spanWindow(const ViaductConfig& config, double x0, double length, int boundary);
 
+// A load on the deck that depends on the deck's own motion: the wind's quasi-steady strip
+// loads (coupling/aero_deck implements it; the bridge does not see the wind field). It is
+// evaluated at every residual call of the viaduct's integrator, so the relative velocity —
+// the aerodynamic damping — enters the implicit steps exactly (Newton iterates on it with the
+// structural matrix; its derivative is small next to the effective stiffness). Must not
+// allocate; called from the viaduct's thread only.
+class DeckStateLoad {
+ public:
+  virtual ~DeckStateLoad() = default;
+  // Adds the load at (t, q, v) to f (global DOFs of the viaduct).
+  virtual void addLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const = 0;
+  // Adds the time-independent part of the load on the deck at rest in the displaced state q
+  // (the mean wind): the static equilibrium the run starts from.
+  virtual void addStaticLoad(double t, VectorCRef q, Vector& f) const = 0;
+};
+
 class ViaductModel final : public SecondOrderSystem {
  public:
   explicit ViaductModel(const ViaductConfig& config, SpanRange spans = {});
@@ -100,7 +116,19 @@ class ViaductModel final : public SecondOrderSystem {
   void appliedLoad(double t, VectorCRef q, VectorCRef v, Vector& f) const override;
   // The moving deck loads and the ground motion read the time only: ARKODE may deduce each
   // stage's derivative from its stage equation (one [K C] product per stage saved).
-  bool loadIndependentOfState() const override { return true; }
+  // A state-dependent deck load (the wind) makes it false.
+  bool loadIndependentOfState() const override { return state_load_ == nullptr; }
+
+  // The deck's state-dependent load (nullptr: none). The object must outlive the model.
+  void setStateLoad(const DeckStateLoad* load) { state_load_ = load; }
+  const DeckStateLoad* stateLoad() const { return state_load_; }
+
+  // The girder elements (in chainage order over the modelled spans): start chainage, length,
+  // and their 12 global DOFs (-1 constrained), for loads distributed over the deck.
+  std::size_t deckElementCount() const { return deck_.size(); }
+  double deckElementStart(std::size_t e) const { return deck_[e].x0; }
+  double deckElementLength(std::size_t e) const { return deck_[e].length; }
+  std::span<const Index> deckElementDofs(std::size_t e) const { return deck_[e].dofs; }
 
   // Input: the loads on the deck; copied into storage reserved by reserveLoads (no allocation
   // while running). Loads off the deck are ignored.
@@ -150,6 +178,9 @@ class ViaductModel final : public SecondOrderSystem {
   // Initial state: quasi-static with the ground at time t (absolute: q = −K_ff⁻¹ K_fg u_g,
   // v likewise; relative: zero).
   void initialState(double t, Vector& q, Vector& v) const;
+  // The static equilibrium under the static part of the state load (the mean wind), iterated
+  // from q (the initial state) in place; nothing without a state load.
+  void staticEquilibrium(double t, Vector& q) const;
 
   // Bearings: one entry per girder end (a pair of bearings), in chainage order.
   std::size_t bearingCount() const { return bearings_.size(); }
@@ -212,6 +243,7 @@ class ViaductModel final : public SecondOrderSystem {
   GroundExcitation excitation_;
   mutable Vector ug_, vg_, ag_;                       // scratch: ground state (no allocation per call)
   std::vector<DeckLoad> loads_;
+  const DeckStateLoad* state_load_ = nullptr;
   std::vector<int> dof_kind_;  // node-local DOF index 0..5 of every global DOF
 };
 
@@ -223,6 +255,9 @@ class Viaduct final : public Component, public FieldSource {
   const ViaductModel& model() const { return model_; }
   void setLoads(std::span<const DeckLoad> loads) { model_.setLoads(loads); }
   void setGroundMotion(GroundExcitation excitation) { model_.setGroundMotion(std::move(excitation)); }
+  // The deck's state-dependent load (the wind, coupling/aero_deck), before initialize(): the run
+  // then starts from the static equilibrium under its static part.
+  void setStateLoad(const DeckStateLoad* load) { model_.setStateLoad(load); }
 
   void initialize(double t0) override;
   void beginSegment(double t) override;
@@ -247,6 +282,7 @@ class Viaduct final : public Component, public FieldSource {
   std::unique_ptr<StructuralIntegrator> integrator_;
   int series_uz_ = -1, series_az_ = -1, series_uy_ = -1, series_bearing_ = -1;
   int series_ground_d_ = -1, series_ground_a_ = -1, series_bearing_y_ = -1;
+  int series_ay_ = -1, series_roll_ = -1;  // with a deck wind load
   std::vector<double> row_;
 };
 

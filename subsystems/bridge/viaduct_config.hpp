@@ -2,6 +2,7 @@
 // Case-file description of a viaduct (docs/case-format.md, section `bridge`). Defaults are the
 // Chinese 32 m PC box girder of shared/reference/track_bridge.md §3; values marked [chosen]
 // are not in the reference and were chosen once from the section geometry (docs/validation.md).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,61 @@ struct DampingConfig {
   }
 };
 
+// Quasi-steady wind loads on the deck (issue 16; shared/reference/aerodynamics.md §6): the
+// coefficients of the deck section as case data. Evaluated by coupling/aero_deck from the
+// case's one wind field; the deck only declares the data (it does not see the wind).
+// C(α) = C0 + C′α + ½C″α² + ⅙C‴α³, α in rad; missing higher terms are 0.
+struct DeckCoefficientSet {
+  std::vector<double> drag;    // [C0, C′, C″, C‴] of C_D, referred to the depth D
+  std::vector<double> lift;    // of C_L, referred to the width B
+  std::vector<double> moment;  // of C_M, referred to B²
+
+  template <class V>
+  void visit(V& v) {
+    v.required("drag", drag,
+               {"-", "Drag coefficient C_D(alpha) = C0 + C1 alpha + C2 alpha^2/2 + C3 alpha^3/6 as [C0, C1, C2, C3] (1 to 4 entries, alpha in rad), per unit dynamic pressure and depth D"});
+    v.optional("lift", lift, {"-", "Lift coefficient C_L(alpha) as [C0, C1, C2, C3] (0 to 4 entries), per unit dynamic pressure and width B; up positive"});
+    v.optional("moment", moment,
+               {"-", "Pitching-moment coefficient C_M(alpha) as [C0, C1, C2, C3] (0 to 4 entries), per unit dynamic pressure and B^2; nose-up (windward edge up) positive"});
+    v.check(!drag.empty() && drag.size() <= 4, "drag", "must list 1 to 4 coefficients [C0, C', C'', C''']");
+    v.check(lift.size() <= 4, "lift", "must list at most 4 coefficients [C0, C', C'', C''']");
+    v.check(moment.size() <= 4, "moment", "must list at most 4 coefficients [C0, C', C'', C''']");
+  }
+};
+
+struct DeckWindConfig {
+  double deck_height = 0.0;          // m above the ground: where the deck samples the case's wind
+  double width = 0.0;                // m, B
+  double depth = 0.0;                // m, D
+  double chord_factor = 0.25;        // -, k in W = w − ż − kBθ̇ [chosen: the quarter chord]
+  double air_density = 1.225;        // kg/m³ (ISA sea level)
+  double clip_angle = 0.25;          // rad, |α| clip of C_L and C_M [seen in an open buffeting code]
+  double clip_angle_drag = 0.45;     // rad, |α| clip of C_D [same source]
+  bool aerodynamic_damping = true;   // subtract the deck's velocity from the air's
+  DeckCoefficientSet without_train;
+  std::optional<DeckCoefficientSet> with_train;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("deck_height", deck_height, {"m", "Height of the girder axis above the ground: the deck samples the case's wind field there"}, s::positive());
+    v.required("width", width, {"m", "Deck width B (reference of lift and moment)"}, s::positive());
+    v.required("depth", depth, {"m", "Deck depth D (reference of drag)"}, s::positive());
+    v.optional("chord_factor", chord_factor,
+               {"-", "k of the relative vertical velocity W = w - zdot - k B thetadot (the point k B windward of the axis; default 0.25, chosen)"}, s::nonNegative());
+    v.optional("air_density", air_density, {"kg/m^3", "Air density rho"}, s::positive());
+    v.optional("clip_angle", clip_angle, {"rad", "The angle of attack is clipped to |alpha| <= clip_angle in C_L and C_M (0 < clip < pi/2)"},
+               s::Range{0.0, 1.5707963267948966, true, true});
+    v.optional("clip_angle_drag", clip_angle_drag, {"rad", "The angle of attack is clipped to |alpha| <= clip_angle_drag in C_D (0 < clip < pi/2)"},
+               s::Range{0.0, 1.5707963267948966, true, true});
+    v.optional("aerodynamic_damping", aerodynamic_damping,
+               {"-", "Subtract the deck's own velocity (lateral, vertical, twist) from the air's: the quasi-steady aerodynamic damping (false: the air's velocity only)"});
+    v.section("without_train", without_train, {"", "Coefficients of the deck section alone"}, true);
+    v.optionalSection("with_train", with_train,
+                      {"", "Coefficients of the deck section with the train on it, used on the girder elements whose midpoint the train covers (default: without_train throughout)"});
+  }
+};
+
 struct ViaductConfig {
   std::vector<double> spans{32.0};      // m, span lengths from the first abutment on
   bool continuous = false;              // false: simply supported girders
@@ -133,6 +189,7 @@ struct ViaductConfig {
   PierSet piers;
   DampingConfig damping;
   IntegratorSettings integrator;
+  std::optional<DeckWindConfig> wind;
 
   template <class V>
   void visit(V& v) {
@@ -149,6 +206,7 @@ struct ViaductConfig {
     v.section("piers", piers, {"", "Piers between spans"});
     v.section("damping", damping, {"", "Structural damping"});
     v.section("integrator", integrator, {"", "SUNDIALS IDA settings"});
+    v.optionalSection("wind", wind, {"", "Quasi-steady wind loads on the deck from the case's wind field (coupling/aero_deck); needs wind, not with a track"});
   }
 };
 
