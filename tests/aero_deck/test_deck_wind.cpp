@@ -172,6 +172,9 @@ TEST(DeckWindStatic, DeflectionMatchesTheSimplySupportedClosedForms) {
   EXPECT_NEAR(q(model.midspanDof(0, 1)), uy, 1e-9 * std::abs(uy));
   EXPECT_NEAR(q(model.midspanDof(0, 2)), uz, 1e-9 * std::abs(uz));
   EXPECT_NEAR(q(model.midspanDof(0, 3)), rx, 1e-9 * std::abs(rx));
+  std::printf("midspan uy %.9e (closed form %.9e, %.1e rel), uz %.9e (%.9e, %.1e), rx %.9e (%.9e, %.1e)\n", q(model.midspanDof(0, 1)), uy,
+              q(model.midspanDof(0, 1)) / uy - 1, q(model.midspanDof(0, 2)), uz, q(model.midspanDof(0, 2)) / uz - 1, q(model.midspanDof(0, 3)), rx,
+              q(model.midspanDof(0, 3)) / rx - 1);
 }
 
 TEST(DeckWindStatic, DynamicRunSettlesOnTheStaticSolution) {
@@ -212,6 +215,7 @@ TEST(DeckWindStatic, DynamicRunSettlesOnTheStaticSolution) {
   for (int d : {1, 2, 3}) {
     const Index i = model.midspanDof(0, d);
     EXPECT_NEAR(q(i), qs(i), 1e-6 * std::abs(qs(i))) << "dof kind " << d;
+    std::printf("dof kind %d: static %.9e, dynamic after 6 s %.9e (%.1e rel); first solve at alpha = 0 %.9e\n", d, qs(i), q(i), q(i) / qs(i) - 1, first(i));
   }
 }
 

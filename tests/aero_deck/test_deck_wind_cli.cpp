@@ -114,6 +114,18 @@ TEST(DeckWindCli, BadInputIsReportedWithItsPlace) {
     EXPECT_NE(r.err.find("bridge.wind: the deck's wind loads sample the case's wind field: the case needs a wind section"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no_wind.yaml:"), std::string::npos) << r.err;
   }
+  // Wind on the deck with a track (cases/track_viaduct_sprung_masses.yaml + bridge.wind + wind):
+  // not available yet, refused at bridge.wind.
+  {
+    std::string t = hstsim::test::slurp(std::string(HSTSIM_SOURCE_DIR) + "/cases/track_viaduct_sprung_masses.yaml");
+    replaceOnce(t, "\nbridge:\n", "\nbridge:\n  wind:\n    deck_height: 20.0\n    width: 12.0\n    depth: 3.05\n    without_train: {drag: [1.5]}\n");
+    t += "\nwind:\n  mean: {speed: 20.0}\n";
+    const fs::path file = scratch("track_wind.yaml");
+    std::ofstream(file) << t;
+    const auto r = runHstsim("run '" + file.string() + "' -q -o '" + scratch("track_wind_out").string() + "'");
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("track_wind.yaml:25:5: bridge.wind: wind on the deck is not available with a track yet"), std::string::npos) << r.err;
+  }
   // The inline variant itself is good input.
   const fs::path good = variant("good", [](std::string&) {});
   const auto v = runHstsim("validate '" + good.string() + "'");
