@@ -3,7 +3,7 @@
 # supported span's closed forms, the quasi-steady aerodynamic damping of the lateral mode, the
 # with-train coefficient switch.
 hstsim_add_gtest(test_deck_wind
-  SOURCES test_deck_wind.cpp
+  SOURCES test_deck_wind.cpp ${PROJECT_SOURCE_DIR}/tests/catenary/allocation_counter.cpp
   LIBS hstsim_coupling
   LABELS validation)
 target_include_directories(test_deck_wind PRIVATE ${PROJECT_SOURCE_DIR}/tests)

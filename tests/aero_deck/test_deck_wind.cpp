@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <set>
 #include <vector>
@@ -287,4 +288,37 @@ TEST(DeckWindDamping, LateralModeGetsTheQuasiSteadyAerodynamicDamping) {
   RecordProperty("zeta_closed_form", std::to_string(expected));
   std::printf("lateral mode %.3f Hz: zeta measured %.6e, closed form %.6e (%.3f %%), without relative velocity %.2e\n", w / (2 * kPi), zeta_on,
               expected, 100 * (zeta_on / expected - 1), zeta_off);
+}
+
+extern std::atomic<long> hstsim_test_allocations;
+
+TEST(DeckWindStrip, EvaluationDoesNotAllocate) {
+  // The loads are evaluated at every residual call of the deck's integrator: no heap use there
+  // (the turbulent field's lookup included). Counted over the program's allocator.
+  wind::WindConfig wc;
+  wc.mean = crosswind(25.0);
+  wc.turbulence.emplace();
+  wc.turbulence->heights = {20.0};
+  wc.turbulence->start = -10.0;
+  wc.turbulence->length = 84.0;
+  wc.turbulence->duration = 20.0;
+  wc.turbulence->seed = 7;
+  const auto air = wind::makeWindField(wc);
+  bridge::ViaductConfig vc;
+  vc.spans = {32.0, 32.0};
+  bridge::ViaductModel model(vc);
+  bridge::DeckWindConfig c = deckSection();
+  c.with_train = c.without_train;
+  moving_loads::MovingLoadConfig mc;
+  const DeckWindLoads loads(model, c, *air, coupling::trainOnDeck(mc, 0.0));
+  model.setStateLoad(&loads);
+  const Vector q = Vector::Constant(model.dofCount(), 1e-4), v = Vector::Constant(model.dofCount(), 1e-3);
+  Vector f = Vector::Zero(model.dofCount());
+  const long before = hstsim_test_allocations.load();
+  for (int i = 0; i < 100; ++i) {
+    f.setZero();
+    model.appliedLoad(0.01 * i, q, v, f);
+  }
+  EXPECT_EQ(hstsim_test_allocations.load() - before, 0);
+  EXPECT_NE(f.norm(), 0.0);
 }
