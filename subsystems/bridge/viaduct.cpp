@@ -453,16 +453,39 @@ void ViaductModel::initialState(double t, Vector& q, Vector& v) const {
 
 Index ViaductModel::midspanDof(std::size_t span, int d) const { return midspan_dofs_.at(span).at(d); }
 
-DeckMotion ViaductModel::deckMotion(double x, VectorCRef q, double t) const {
+namespace {
+// Rotation about y of the girder axis, −∂u_z/∂x, from the vertical Hermite interpolation.
+double deckPitch(const Vector12& d, double xi, double L) {
+  const double dn1 = (6 * xi * xi - 6 * xi) / L, dn2 = 1 - 4 * xi + 3 * xi * xi;
+  const double dn3 = (6 * xi - 6 * xi * xi) / L, dn4 = 3 * xi * xi - 2 * xi;
+  return -(dn1 * d(2) - dn2 * d(4) + dn3 * d(8) - dn4 * d(10));
+}
+}  // namespace
+
+DeckMotion ViaductModel::deckMotion(double x, VectorCRef q, double t) const { return deckMotion(x, q, t, 0); }
+
+DeckMotion ViaductModel::deckMotion(double x, VectorCRef y, double t, int derivative) const {
   const DeckElement& e = deck_[elementAt(x)];
   const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
+  auto ground = [&](const ground_motion::GroundState& s) {
+    return derivative == 0 ? s.displacement : derivative == 1 ? s.velocity : s.acceleration;
+  };
   Vector12 d;
-  for (int k = 0; k < 12; ++k) d(k) = e.dofs[k] >= 0 ? q(e.dofs[k]) : groundDisplacement(e.ground[k], t);
-  DeckMotion m{frameDisplacementLocal(d, xi, e.length), (1 - xi) * d(3) + xi * d(9)};
+  for (int k = 0; k < 12; ++k) {
+    if (e.dofs[k] >= 0) {
+      d(k) = y(e.dofs[k]);
+    } else if (e.ground[k] < 0 || excitation_.formulation == EarthquakeFormulation::kRelative) {
+      d(k) = 0.0;
+    } else {
+      const GroundDof& g = ground_[static_cast<std::size_t>(e.ground[k])];
+      d(k) = ground(groundState(g.kind, t, g.x));
+    }
+  }
+  DeckMotion m{frameDisplacementLocal(d, xi, e.length), (1 - xi) * d(3) + xi * d(9), deckPitch(d, xi, e.length)};
   if (excitation_.formulation == EarthquakeFormulation::kRelative) {
     // q is relative to the rigidly moving ground (uniform excitation).
-    if (excitation_.lateral) m.displacement.y() += excitation_.lateral->displacement(t);
-    if (excitation_.vertical) m.displacement.z() += excitation_.vertical->displacement(t);
+    if (excitation_.lateral) m.displacement.y() += ground(excitation_.lateral->at(t, x));
+    if (excitation_.vertical) m.displacement.z() += ground(excitation_.vertical->at(t, x));
   }
   return m;
 }
@@ -472,7 +495,7 @@ DeckMotion ViaductModel::deckMotion(double x, VectorCRef q) const {
   const double xi = std::clamp((x - e.x0) / e.length, 0.0, 1.0);
   Vector12 d;
   for (int k = 0; k < 12; ++k) d(k) = e.dofs[k] >= 0 ? q(e.dofs[k]) : 0.0;
-  return {frameDisplacementLocal(d, xi, e.length), (1 - xi) * d(3) + xi * d(9)};
+  return {frameDisplacementLocal(d, xi, e.length), (1 - xi) * d(3) + xi * d(9), deckPitch(d, xi, e.length)};
 }
 
 DeckPointWeights ViaductModel::deckPointWeights(double x, double y, double h) const {

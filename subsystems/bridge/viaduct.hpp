@@ -48,6 +48,7 @@ struct DeckPointWeights {
 struct DeckMotion {
   Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // of the girder axis, m
   double roll = 0;                                          // rotation about x, rad
+  double pitch = 0;                                         // rotation about y (−∂u_z/∂x), rad
 };
 
 // Earthquake excitation at the supports (environment.md §1).
@@ -129,6 +130,9 @@ class ViaductModel final : public SecondOrderSystem {
   DeckMotion deckMotion(double x, VectorCRef q) const;
   // Absolute motion of the girder axis at time t (both formulations; ground motion included).
   DeckMotion deckMotion(double x, VectorCRef q, double t) const;
+  // Its time derivative of order `derivative` (0, 1, 2) from the state's derivative of that
+  // order (q, v or a): the ground's displacement, velocity or acceleration enters likewise.
+  DeckMotion deckMotion(double x, VectorCRef y, double t, int derivative) const;
   // Interpolation weights of a point on the cross-section (for models resting on the deck).
   DeckPointWeights deckPointWeights(double x, double y, double h) const;
   // True when some deck DOF is prescribed (rigid bearings pin the girder ends).
