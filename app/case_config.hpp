@@ -19,6 +19,7 @@
 #include "coupling/wheel_rail/vehicle_contact.hpp"
 #include "subsystems/bridge/viaduct_config.hpp"
 #include "subsystems/catenary/catenary_config.hpp"
+#include "subsystems/mast/mast_config.hpp"
 #include "subsystems/ground_motion/ground_motion.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
@@ -254,6 +255,7 @@ struct CaseConfig {
   std::optional<track::TrackConfig> track;
   std::optional<moving_loads::SprungMassConfig> sprung_masses;
   std::optional<catenary::CatenaryConfig> catenary;
+  std::optional<mast::MastConfig> masts;
   std::vector<pantograph::PantographConfig> pantographs;
   std::optional<train::LongitudinalTrainConfig> longitudinal_train;
   std::optional<LineConfig> line;
@@ -280,6 +282,8 @@ struct CaseConfig {
     v.optionalSection("track", track, {"", "Ballastless track window: rails on fasteners on FE slabs on CA mortar, on the bridge deck or an embankment; loaded by train or sprung_masses"});
     v.optionalSection("sprung_masses", sprung_masses, {"", "Train of moving sprung masses (wheelset on Hertz springs, sprung mass on the primary suspension) on the track's rails; needs track"});
     v.optionalSection("catenary", catenary, {"", "Overhead contact line (3D FE catenary); needs pantographs"});
+    v.optionalSection("masts", masts,
+                      {"", "Catenary masts at every support: cantilevers with their first bending modes, standing on the viaduct deck or the ground; needs catenary"});
     v.list("pantographs", pantographs, {"", "Pantographs running under the catenary (lumped-mass models)"});
     v.optionalSection("longitudinal_train", longitudinal_train,
                       {"", "Longitudinal train dynamics: cars, car-end connections, traction/braking, car-by-car (cyclic-variable) integration"});
@@ -385,6 +389,7 @@ struct CaseConfig {
               "checkpoint.segment must be a multiple of track.substructure_interval macro steps");
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
+    checkMasts(v);
     if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
     if (power_supply && longitudinal_train)
       v.check(couplings.train_supply.track < static_cast<int>(power_supply->line.tracks.size()), "couplings",
@@ -425,7 +430,7 @@ struct CaseConfig {
               "line.irregularity must cover the wheels' path: from start - (bogie_semi_spacing + semi_wheelbase) to the car's last chainage + the same");
     }
     {
-      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
+      std::set<std::string> names{"time", "bridge", "train", "catenary", "masts", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
       bool unique = true;
       for (const auto& p : pantographs) unique = names.insert(p.name).second && unique;
       v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train, multibody_train");
@@ -526,6 +531,37 @@ struct CaseConfig {
   // run on rigid track at constant speed on a straight, level line (the catenary is built
   // straight); then the pantograph's speed and x0 follow the car: speed = the car's, x0 = the
   // car centre's chainage at t = 0 + mount.x (given values must agree).
+  // The masts stand at the catenary's supports: on the deck they must lie on it (issue 15).
+  template <class V>
+  void checkMasts(V& v) {
+    if (!masts) return;
+    v.check(catenary.has_value(), "masts", "the masts carry the catenary's supports: needs catenary");
+    if (!catenary) return;
+    const bool on_deck = masts->foundation != mast::MastFoundation::kGround;
+    v.check(!on_deck || (bridge.has_value() && !track.has_value()), "masts",
+            "masts.foundation deck or deck_and_ground needs a bridge section without track (the moving-load viaduct); "
+            "masts on a track's viaduct are not available yet: use foundation ground");
+    if (!on_deck || !bridge || track) return;
+    double deck_end = bridge->start;
+    for (double span : bridge->spans) deck_end += span;
+    std::vector<double> x{catenary->start};
+    for (const auto& sp : catenary->effectiveSpans()) x.push_back(x.back() + sp.length);
+    std::string outside;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i] >= bridge->start && x[i] <= deck_end) ++inside;
+      else if (outside.empty()) outside = "support " + std::to_string(i) + " at x = " + slab::detail::num(x[i]) + " m";
+    }
+    const std::string deck = "[" + slab::detail::num(bridge->start) + ", " + slab::detail::num(deck_end) + "] m";
+    v.check(masts->foundation != mast::MastFoundation::kDeck || outside.empty(), "masts",
+            "masts.foundation is deck, but the catenary's " + outside + " is outside the deck " + deck +
+                " (use foundation deck_and_ground to stand it on the ground)");
+    v.check(inside > 0, "masts",
+            "masts.foundation " + std::string(masts->foundation == mast::MastFoundation::kDeck ? "deck" : "deck_and_ground") +
+                ": no catenary support stands on the deck " + deck + " (the catenary's supports from x = " + slab::detail::num(x.front()) +
+                " to " + slab::detail::num(x.back()) + " m do not match the bridge)");
+  }
+
   template <class V>
   void checkPantographsOnCars(V& v) {
     for (std::size_t i = 0; i < pantographs.size(); ++i) {

@@ -134,6 +134,13 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     // Gauss–Seidel order: the small pantographs first, then the catenary, both with the
     // contact forces exchanged at the start of the step.
     for (auto& p : pantographs_) scheduler_.add(*p);
+    if (config_.masts) {
+      // Masts on the deck (or the ground) carry the poles: deck → masts → pole bases, exchanged
+      // before the masts and the catenary advance (coupling/catenary_deck).
+      masts_ = coupling::buildMastsOnDeck(*config_.masts, *catenary_, bridge_.get(), {pans.begin(), pans.end()});
+      scheduler_.add(*masts_.masts);
+      scheduler_.add(*masts_.coupling);
+    }
     scheduler_.add(*catenary_);
     // Pantographs on car roofs: the carbody's motion at the mount to the base, the base reaction
     // back to the carbody (coupling/pantograph_car), exchanged before the cars advance.
@@ -150,6 +157,7 @@ Simulation::Simulation(const CaseConfig& config, int threads)
       scheduler_.add(*pantograph_base_);
     }
     scheduler_.add(*contact_);
+    if (masts_.strip_wire) scheduler_.add(*masts_.strip_wire);  // outputs only, after the catenary
   }
   if (config_.aerodynamics && (vehicle_ || multibody_train_)) {
     // Quasi-steady aerodynamic loads on the carbodies (coupling/aero_car), exchanged before the

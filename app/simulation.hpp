@@ -6,6 +6,7 @@
 
 #include "app/case_config.hpp"
 #include "coupling/aero_car/aero_loads_on_cars.hpp"
+#include "coupling/catenary_deck/masts_on_deck.hpp"
 #include "coupling/fsi/cars_interface.hpp"
 #include "coupling/fsi/fsi_coupling.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
@@ -86,6 +87,7 @@ class Simulation {
   std::unique_ptr<wind::WindField> wind_;  // the case's wind, built once (before every subsystem that samples it)
   std::unique_ptr<catenary::Catenary> catenary_;
   std::unique_ptr<coupling::PantographCatenaryContact> contact_;
+  coupling::MastsAssembly masts_;  // the catenary's masts on the deck or the ground (issue 15)
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs
   std::unique_ptr<train::LongitudinalTrain> longitudinal_train_;
   std::unique_ptr<power_supply::TractionPowerSupply> power_supply_;  // the traction network (issue 17)

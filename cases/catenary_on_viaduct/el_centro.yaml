@@ -1,0 +1,102 @@
+# The EN 50318:2002 reference catenary over the quickstart viaduct (ten simply supported 32 m PC
+# box girders on 10 m piers, x = 0..320 m), its poles on catenary masts (cases/library/
+# mast_h_beam_example.yaml): the masts at 0, 60, ..., 300 m stand on the deck, those at -60 m and
+# from 360 m on, beyond the deck's ends, on the ground. The 8-car moving-load train at 350 km/h
+# shakes the deck; the deck's motion at each mast (translation, roll, pitch) moves the mast's base
+# and its first bending modes carry it to the support point, the catenary's pole base
+# (coupling/catenary_deck). The EN 50318 two-mass pantograph runs at the train's speed on a fixed
+# base. Outputs: masts/support_* (support-point motion), masts/tip_deflection_* (the masts'
+# elastic deflection), pantograph/contact_lateral (the wire's lateral position on the strip).
+# This variant: El Centro 1940 S90W scaled to a PGA of 0.1 g, lateral, at every support of the
+# viaduct in the absolute formulation (cases/viaduct_el_centro.yaml) and under the ground masts;
+# the chain ground -> piers -> deck -> masts -> wires meets ground -> deck -> train -> pantograph
+# at the strip.
+# Every key is described in docs/case-format.md.
+case:
+  name: catenary_on_viaduct_el_centro
+  description: "The catenary-on-viaduct case under El Centro 1940 S90W at 0.1 g lateral (ground, piers, deck, masts, wires)"
+
+simulation:
+  duration: 4.0          # s: the pantograph from x = -50 m to 339 m, past the deck's end
+  macro_step: 1.0e-3     # s: the catenary's step (the contact point moves 0.1 m per step)
+
+output:
+  interval: 1.0e-3       # s
+
+checkpoint:
+  segment: 0.1           # s
+  interval: 2.0          # s
+  keep: 2
+
+bridge:
+  spans: [32, 32, 32, 32, 32, 32, 32, 32, 32, 32]   # m
+  elements_per_span: 8
+  bearings:
+    vertical_stiffness: 6.0e9    # N/m per bearing
+    vertical_damping: 2.0e6      # N*s/m per bearing
+  piers:
+    model: beam
+    height: 10.0                 # m
+  damping:
+    model: rayleigh
+    ratio: 0.02
+    frequencies: [5.7, 22.9]     # Hz: first two vertical modes of a span
+  integrator:
+    # The quickstart's TR-BDF2 + CHOLMOD at the catenary's 1 ms macro step.
+    method: sdirk
+    table: trbdf2
+    linear_solver: cholmod_simplicial
+    max_step: 1.0e-3             # s, the fixed step
+    rtol: 1.0e-6
+    atol_displacement: 1.0e-9    # m
+    atol_velocity: 1.0e-7        # m/s
+
+train:
+  speed: 97.2222222222222        # m/s = 350 km/h
+  start: -1.0                    # m: the leading axle reaches the first abutment after ~10 ms
+  formation:
+    cars: 8
+    car_length: 25.0             # m
+    bogie_spacing: 17.5          # m
+    wheelbase: 2.5               # m
+    axle_load: 140.0e3           # N
+
+earthquake:
+  file: ../data/elcentro_1940_S90W_USACA47.035.txt   # relative to this case file
+  format: caltech_vol2
+  component: S90W
+  direction: lateral
+  target_pga: 0.980665           # m/s^2 = 0.1 g
+  # The record's first listed sample at t = -8 s: its PGA (11.44 s into the record) falls at
+  # t = 3.44 s, while the pantograph is over the deck.
+  start_time: -8.0               # s
+  apparent_velocity: 0.0         # m/s: uniform excitation
+  formulation: absolute
+  baseline:
+    highpass_hz: 0.1             # Hz, order-4 acausal Butterworth, pads kept (Boore 2005)
+
+catenary:
+  include: ../library/catenary_en50318_2002.yaml
+  start: -60.0                   # m: the first support on the ground, 60 m before the abutment
+
+masts:
+  include: ../library/mast_h_beam_example.yaml
+  foundation: deck_and_ground    # on the deck where it is, on the ground beyond its ends
+
+pantographs:
+  - include: ../library/pantograph_en50318_2002.yaml
+    name: pantograph
+    speed: 97.2222222222222      # m/s (350 km/h), with the train
+    x0: -50.0                    # m
+
+couplings:
+  pantograph_contact:
+    stiffness: 5.0e4     # N/m, the common penalty choice (reference sheet)
+    friction: 0.0
+  axle_loads:
+    interval: 1
+    predictor_lambda: 0.0
+
+current_collection:
+  window: [60.0, 300.0]  # m: the spans over the deck
+  lowpass: 20.0          # Hz

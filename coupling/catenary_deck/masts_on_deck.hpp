@@ -1,0 +1,74 @@
+#pragma once
+// Deck → masts → catenary (issue 15): every macro step the base motion of each mast (the deck's
+// motion at its chainage, or the ground's beyond the deck's ends) is sampled, handed to the
+// masts, and each mast's support point (translation, and the base rotation's lever) becomes the
+// catenary's pole-base motion. One-way: neither the masts' reaction on the deck nor the wires'
+// forces on the masts are fed back (README: the mass and stiffness ratios).
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "hstsim/core/cosim.hpp"
+#include "subsystems/bridge/viaduct.hpp"
+#include "subsystems/catenary/catenary.hpp"
+#include "coupling/catenary_deck/strip_wire_lateral.hpp"
+#include "subsystems/mast/mast.hpp"
+
+namespace hstsim::coupling {
+
+// Where the masts' base motion comes from.
+class MastBaseSource {
+ public:
+  virtual ~MastBaseSource() = default;
+  // The absolute base motion of every mast now (the source's newest state), one per chainage.
+  virtual void sample(std::span<mast::MastBase> out) const = 0;
+};
+
+// The viaduct deck (a point rigidly attached to the cross-section at the mast's lateral offset and
+// base height) for a mast on the deck; beyond the deck's ends the ground (at rest, or the
+// earthquake's ground motion at that chainage, wave passage included). `deck` may be null: every
+// mast then stands on the ground at rest. The deck's own time is the sampling time.
+class DeckMastBases final : public MastBaseSource {
+ public:
+  DeckMastBases(const bridge::Viaduct* deck, const mast::MastConfig& config, std::vector<double> chainages);
+  void sample(std::span<mast::MastBase> out) const override;
+  bool onDeck(std::size_t i) const { return on_deck_[i]; }
+
+ private:
+  const bridge::Viaduct* deck_;
+  double offset_, base_height_;
+  std::vector<double> x_;
+  std::vector<bool> on_deck_;
+};
+
+// The coupling; interval 1 (the poles' base motion is held by the catenary over one step).
+class MastsOnDeck final : public Coupling {
+ public:
+  MastsOnDeck(std::string name, const MastBaseSource& source, mast::Masts& masts, catenary::Catenary& catenary);
+  void exchange(double t) override;
+  std::vector<const Component*> targets() const override { return {&masts_, &catenary_}; }
+
+ private:
+  const MastBaseSource& source_;
+  mast::Masts& masts_;
+  catenary::Catenary& catenary_;
+  std::vector<mast::MastBase> bases_;
+};
+
+// Everything the composition root needs: the source, the masts (added to the scheduler before
+// the catenary by the caller), the coupling, and with pantographs the strip–wire output.
+struct MastsAssembly {
+  std::unique_ptr<MastBaseSource> source;
+  std::unique_ptr<mast::Masts> masts;
+  std::unique_ptr<MastsOnDeck> coupling;
+  std::unique_ptr<StripWireLateral> strip_wire;  // output only: wire vs strip laterally at each head
+};
+// One mast at every support of the catenary. Throws InputError for a mast that must stand on
+// the deck and does not (foundation deck), or for foundation deck / deck_and_ground without a
+// deck.
+MastsAssembly buildMastsOnDeck(const mast::MastConfig& config, catenary::Catenary& catenary, const bridge::Viaduct* deck,
+                               std::vector<const pantograph::Pantograph*> pantographs = {});
+
+}  // namespace hstsim::coupling
