@@ -543,3 +543,35 @@ TEST(Masts, MastOffTheDeckIsAnInputError) {
   mc.height = 0;
   EXPECT_THROW(mast::Masts("masts", mc, {0.0}), InputError);
 }
+
+// The strip–wire lateral output: the strip rides on the deck at the head's chainage at the
+// strip's height (rail top load_height above the centroid + contact_wire_height), u_y − h·r_x —
+// checked against the viaduct's DeckPointWeights at (0, h), round-off —, and the wire at rest
+// (the catenary's static equilibrium, not advanced) keeps its reference lateral position: gravity
+// and the vertical preloads do not move it sideways (1e-12 m).
+TEST(Masts, StripFollowsTheDeckAtTheHeadAndTheWireAtRestIsZero) {
+  QuakeRig r(libraryMast(), settings(), false);
+  pantograph::PantographConfig p = test::en50318TwoMass();
+  p.name = "pantograph";
+  p.x0 = 41.0;
+  p.speed = 0.0;
+  pantograph::Pantograph pan(p);
+  coupling::StripWireLateral out("strip_wire", r.cat, &r.deck, {&pan});
+  r.initialize();
+  r.cat.initialize(0.0);
+  pan.initialize(0.0);
+  const double h = r.deck.model().config().load_height + r.cat.model().config().contact_wire_height;
+  double err = 0, peak = 0;
+  for (int k = 0; k < 1500; ++k) {
+    r.step();
+    const bridge::DeckPointWeights w = r.deck.model().deckPointWeights(41.0, 0.0, h);
+    double uy = 0;
+    for (std::size_t j = 0; j < 12; ++j)
+      if (w.dofs[j] >= 0) uy += w.wy[j] * r.deck.displacement()(w.dofs[j]);
+    err = std::max(err, std::abs(out.stripLateral(0) - uy));
+    peak = std::max(peak, std::abs(uy));
+    EXPECT_NEAR(out.wireLateral(0), 0.0, 1e-12);
+  }
+  EXPECT_LT(err, 1e-12 * peak);
+  EXPECT_GT(peak, 1e-3);
+}

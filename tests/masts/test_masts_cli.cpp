@@ -18,7 +18,7 @@ using Result = hstsim::test::CliResult;
 Result runHstsim(const std::string& args) { return hstsim::test::runCli("hstsim_masts", HSTSIM_EXE, args, "", HSTSIM_SOURCE_DIR); }
 
 void expectBadInput(const std::string& set, const std::string& fragment, const std::string& location) {
-  const Result r = runHstsim("validate cases/catenary_on_viaduct/350kmh.yaml " + set);
+  const Result r = runHstsim("validate cases/catenary_on_viaduct/300kmh.yaml " + set);
   EXPECT_EQ(r.code, 1) << set << "\n" << r.out << r.err;
   EXPECT_NE(r.err.find(fragment), std::string::npos) << set << "\n" << r.err;
   EXPECT_NE(r.err.find(location), std::string::npos) << set << "\n" << r.err;
@@ -27,7 +27,7 @@ void expectBadInput(const std::string& set, const std::string& fragment, const s
 }  // namespace
 
 TEST(MastsCli, ShippedCasesValidate) {
-  for (const char* c : {"cases/catenary_on_viaduct/350kmh.yaml", "cases/catenary_on_viaduct/el_centro.yaml"}) {
+  for (const char* c : {"cases/catenary_on_viaduct/300kmh.yaml", "cases/catenary_on_viaduct/el_centro.yaml"}) {
     const Result v = runHstsim(std::string("validate ") + c);
     EXPECT_EQ(v.code, 0) << c << "\n" << v.err;
     EXPECT_NE(v.out.find("masts"), std::string::npos) << v.out;
@@ -36,7 +36,7 @@ TEST(MastsCli, ShippedCasesValidate) {
 
 TEST(MastsCli, BadInputHasFileLineColumnAndExitOne) {
   // Cross-field rules are reported at the masts section (its first key, line 65, column 3).
-  const std::string masts_key = "350kmh.yaml:65:3: masts:";
+  const std::string masts_key = "300kmh.yaml:65:3: masts:";
   expectBadInput("--set masts.foundation=deck", "support 0 at x = -60 m is outside the deck [0, 320] m", masts_key);
   expectBadInput("--set catenary.start=1000", "do not match the bridge", masts_key);
   // Values from the command line are located in the --set argument.
@@ -44,7 +44,7 @@ TEST(MastsCli, BadInputHasFileLineColumnAndExitOne) {
   expectBadInput("--set masts.bending_stiffness_lateral=-1", "masts.bending_stiffness_lateral: must be > 0", "--set:1:");
   expectBadInput("--set masts.mass_per_length=0", "masts.mass_per_length: must be > 0", "--set:1:");
   // A value in a case file: the case with `height: 0` under masts (line 66, the value at column 11).
-  std::ifstream in(std::string(HSTSIM_SOURCE_DIR) + "/cases/catenary_on_viaduct/350kmh.yaml");
+  std::ifstream in(std::string(HSTSIM_SOURCE_DIR) + "/cases/catenary_on_viaduct/300kmh.yaml");
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();

@@ -1,7 +1,7 @@
 # The EN 50318:2002 reference catenary over the quickstart viaduct (ten simply supported 32 m PC
 # box girders on 10 m piers, x = 0..320 m), its poles on catenary masts (cases/library/
 # mast_h_beam_example.yaml): the masts at 0, 60, ..., 300 m stand on the deck, those at -60 m and
-# from 360 m on, beyond the deck's ends, on the ground. The 8-car moving-load train at 350 km/h
+# from 360 m on, beyond the deck's ends, on the ground. The 8-car moving-load train at 300 km/h
 # shakes the deck; the deck's motion at each mast (translation, roll, pitch) moves the mast's base
 # and its first bending modes carry it to the support point, the catenary's pole base
 # (coupling/catenary_deck). The EN 50318 two-mass pantograph runs at the train's speed on a fixed
@@ -9,11 +9,11 @@
 # elastic deflection), pantograph/contact_lateral (the wire's lateral position on the strip).
 # Every key is described in docs/case-format.md.
 case:
-  name: catenary_on_viaduct_350kmh
-  description: EN 50318:2002 catenary on masts over the 32 m viaduct, moving-load train and pantograph at 350 km/h
+  name: catenary_on_viaduct_300kmh
+  description: EN 50318:2002 catenary on masts over the 32 m viaduct, moving-load train and pantograph at 300 km/h
 
 simulation:
-  duration: 4.0          # s: the pantograph from x = -50 m to 339 m, past the deck's end
+  duration: 4.5          # s: the pantograph from x = -50 m to 325 m, past the deck's end
   macro_step: 1.0e-3     # s: the catenary's step (the contact point moves 0.1 m per step)
 
 output:
@@ -48,7 +48,7 @@ bridge:
     atol_velocity: 1.0e-7        # m/s
 
 train:
-  speed: 97.2222222222222        # m/s = 350 km/h
+  speed: 83.3333333333333        # m/s = 300 km/h
   start: -1.0                    # m: the leading axle reaches the first abutment after ~10 ms
   formation:
     cars: 8
@@ -68,7 +68,7 @@ masts:
 pantographs:
   - include: ../library/pantograph_en50318_2002.yaml
     name: pantograph
-    speed: 97.2222222222222      # m/s (350 km/h), with the train
+    speed: 83.3333333333333      # m/s (300 km/h), with the train
     x0: -50.0                    # m
 
 couplings:
