@@ -578,22 +578,36 @@ struct CaseConfig {
   }
 
   // Aerodynamic loads on the cars (issue 16): the cars and the wind must exist, the table of every
-  // car position the formation has must be given; pantographs on the cars are not combined yet
-  // (both couplings write the carbody's attached load).
+  // car position the formation has must be given, and the ground configuration must fit the line
+  // (pantographs on the cars combine: each coupling has its own slot of the carbody's attached load).
   template <class V>
   void checkAerodynamics(V& v) {
     if (!aerodynamics) return;
     v.check(wind.has_value(), "aerodynamics", "the aerodynamic loads come from the wind: give a wind section");
     v.check(vehicle.has_value() || multibody_train.has_value(), "aerodynamics", "the aerodynamic loads act on the cars: needs vehicle or multibody_train");
-    v.check(!track, "aerodynamics", "the aerodynamic loads act on cars on rigid track for now: leave the track section out");
+    // Each ground configuration is its own table set (aerodynamics.md §2, §8): the coupled line's
+    // foundation says which ones fit, and the car's height above the ground follows from it.
+    const std::string& g = aerodynamics->ground;
+    const bool on_viaduct = g == "viaduct" || g == "viaduct_barrier";
+    if (track) {
+      v.check(track->foundation != track::Foundation::kTransition, "aerodynamics",
+              "track.foundation transition changes the ground configuration at the abutment (embankment, then viaduct): one aerodynamics.ground per run, run the two sides separately");
+      v.check(track->foundation != track::Foundation::kViaduct || on_viaduct, "aerodynamics.ground",
+              "the track is on a viaduct (track.foundation viaduct): the ground configuration must be viaduct or viaduct_barrier, got '" + g + "'");
+      v.check(track->foundation != track::Foundation::kEmbankment || g == "embankment", "aerodynamics.ground",
+              "the track is on an embankment (track.foundation embankment): the ground configuration must be embankment, got '" + g + "'");
+    }
+    v.check(!(on_viaduct || g == "embankment") || aerodynamics->ground_height > 0, "aerodynamics.ground_height",
+            "on a " + g + " the car sits at the deck (or embankment crest) height, where the wind is stronger: give the top of rail's height above the surrounding ground (> 0 m)");
+    if (bridge && on_viaduct && track && track->foundation == track::Foundation::kViaduct)
+      v.check(aerodynamics->ground_height > bridge->piers.height, "aerodynamics.ground_height",
+              "the top of rail lies above the pier tops: ground_height must exceed bridge.piers.height (" + slab::detail::num(bridge->piers.height) + " m), got " +
+                  slab::detail::num(aerodynamics->ground_height));
     const std::size_t n = vehicle ? 1 : multibody_train ? multibody_train->formation.size() : 0;
     const auto& tb = aerodynamics->tables;
     v.check(n == 0 || !tb.head.empty(), "aerodynamics.tables.head", "the lead car (or the car on its own) needs the head table");
     v.check(n < 2 || !tb.tail.empty(), "aerodynamics.tables.tail", "a train's last car needs the tail table");
     v.check(n < 3 || !tb.middle.empty(), "aerodynamics.tables.middle", "the cars between the lead and the last car need the middle table");
-    bool on_car = false;
-    for (const auto& p : pantographs) on_car = on_car || p.car >= 0;
-    v.check(!on_car, "aerodynamics", "pantographs on the cars (pantographs[].car) and aerodynamic loads on the cars are not combined yet (both write the carbody's attached load)");
   }
 
   // Multibody cars (vehicle or multibody_train): the distance from the last car's rear wheelset

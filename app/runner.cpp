@@ -418,8 +418,19 @@ CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overri
   // Data files named in the case are relative to the case file (like includes); the effective
   // case keeps them absolute, so a restart works from any folder.
   if (c.aerodynamics)
-    for (std::string* f : {&c.aerodynamics->tables.head, &c.aerodynamics->tables.middle, &c.aerodynamics->tables.tail})
-      if (!f->empty() && fs::path(*f).is_relative()) *f = fs::absolute(file.parent_path() / *f).lexically_normal().string();
+    for (const auto& [f, key] : {std::pair{&c.aerodynamics->tables.head, "head"}, std::pair{&c.aerodynamics->tables.middle, "middle"},
+                                 std::pair{&c.aerodynamics->tables.tail, "tail"}}) {
+      if (f->empty()) continue;
+      if (fs::path(*f).is_relative()) *f = fs::absolute(file.parent_path() / *f).lexically_normal().string();
+      // A ground configuration without its table file: the key's position, not only the path.
+      if (!fs::exists(*f)) {
+        const io::ConfigNode* a = tree.root().find("aerodynamics");
+        const io::ConfigNode* t = a ? a->find("tables") : nullptr;
+        const io::ConfigNode* n = t ? t->find(key) : nullptr;
+        throw InputError(io::formatError(n ? n->mark : io::Mark{file.string()}, std::string("aerodynamics.tables.") + key,
+                                         "no such coefficient table file: " + *f + " (cases/library/aero has <position>_<ground>.csv for every ground configuration)"));
+      }
+    }
   if (c.earthquake && !c.earthquake->motion.file.empty() && fs::path(c.earthquake->motion.file).is_relative())
     c.earthquake->motion.file = fs::absolute(file.parent_path() / c.earthquake->motion.file).lexically_normal().string();
   if (c.fsi && !c.fsi->file.empty() && fs::path(c.fsi->file).is_relative())

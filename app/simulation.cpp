@@ -153,28 +153,14 @@ Simulation::Simulation(const CaseConfig& config, int threads)
   }
   if (config_.aerodynamics && (vehicle_ || multibody_train_)) {
     // Quasi-steady aerodynamic loads on the carbodies (coupling/aero_car), exchanged before the
-    // cars advance; each car's table by its position in the formation.
-    const coupling::AerodynamicsConfig& ac = *config_.aerodynamics;
-    auto table = [&](const std::string& file, const char* position) -> const coupling::AeroCoefficientTable* {
-      for (const auto& t : aero_tables_)
-        if (t->file() == file) return t.get();
-      aero_tables_.push_back(std::make_unique<coupling::AeroCoefficientTable>(coupling::AeroCoefficientTable::read(file)));
-      const coupling::AeroCoefficientTable& t = *aero_tables_.back();
-      if (t.ground() != ac.ground)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for ground '" + t.ground() + "', the case's aerodynamics.ground is '" + ac.ground +
-                         "' (each ground configuration has its own table)");
-      if (t.position() != position)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for the " + t.position() + " car (its '# position:' line)");
-      return &t;
-    };
+    // cars advance (on rigid track, or on the rails of the track assembly, which added the cars'
+    // component); each car's table by its position in the formation.
     std::vector<vehicle::Car*> cars;
-    std::vector<const coupling::AeroCoefficientTable*> tables;
     std::vector<double> lengths;
     const Component* cars_component = vehicle_ ? static_cast<const Component*>(vehicle_.get()) : multibody_train_.get();
     const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();
     for (std::size_t i = 0; i < n; ++i) {
       cars.push_back(vehicle_ ? &vehicle_->car(i) : &multibody_train_->car(i));
-      tables.push_back(i == 0 ? table(ac.tables.head, "head") : i + 1 == n ? table(ac.tables.tail, "tail") : table(ac.tables.middle, "middle"));
       double length = 0;
       if (config_.vehicle) length = config_.vehicle->car.carbody_length;
       else
@@ -182,8 +168,8 @@ Simulation::Simulation(const CaseConfig& config, int threads)
           if (ct.name == config_.multibody_train->formation[i]) length = ct.carbody_length;
       lengths.push_back(length);
     }
-    aero_loads_ = std::make_unique<coupling::AerodynamicLoadsOnCars>("aerodynamics", ac, *wind_, *cars_component, cars, tables, lengths,
-                                                                    config_.simulation.start_time);
+    aero_loads_ = coupling::makeAerodynamicLoadsOnCars(*config_.aerodynamics, *wind_, *cars_component, cars, lengths, config_.simulation.start_time,
+                                                       aero_tables_);
     scheduler_.add(*aero_loads_);
   }
   if (config_.longitudinal_train) {

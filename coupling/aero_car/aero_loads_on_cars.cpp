@@ -26,6 +26,30 @@ std::array<double, 6> transferLoad(const std::array<double, 6>& a, const vehicle
   return {a[0], a[1], a[2], a[3] + d[1] * a[2] - d[2] * a[1], a[4] + d[2] * a[0] - d[0] * a[2], a[5] + d[0] * a[1] - d[1] * a[0]};
 }
 
+std::unique_ptr<AerodynamicLoadsOnCars> makeAerodynamicLoadsOnCars(const AerodynamicsConfig& ac, const wind::WindField& wind,
+                                                                   const Component& cars_component, std::vector<vehicle::Car*> cars,
+                                                                   std::vector<double> lengths, double start_time,
+                                                                   std::vector<std::unique_ptr<AeroCoefficientTable>>& tables) {
+  auto table = [&](const std::string& file, const char* position) -> const AeroCoefficientTable* {
+    for (const auto& t : tables)
+      if (t->file() == file && t->position() == position) return t.get();
+    tables.push_back(std::make_unique<AeroCoefficientTable>(AeroCoefficientTable::read(file)));
+    const AeroCoefficientTable& t = *tables.back();
+    if (t.ground() != ac.ground)
+      throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for ground '" + t.ground() + "', the case's aerodynamics.ground is '" +
+                       ac.ground + "' (each ground configuration has its own table)");
+    if (t.position() != position)
+      throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for the " + t.position() + " car (its '# position:' line)");
+    return &t;
+  };
+  const std::size_t n = cars.size();
+  std::vector<const AeroCoefficientTable*> per_car;
+  for (std::size_t i = 0; i < n; ++i)
+    per_car.push_back(i == 0 ? table(ac.tables.head, "head") : i + 1 == n ? table(ac.tables.tail, "tail") : table(ac.tables.middle, "middle"));
+  return std::make_unique<AerodynamicLoadsOnCars>("aerodynamics", ac, wind, cars_component, std::move(cars), std::move(per_car), std::move(lengths),
+                                                  start_time);
+}
+
 AerodynamicLoadsOnCars::AerodynamicLoadsOnCars(std::string name, const AerodynamicsConfig& config, const wind::WindField& wind,
                                                const Component& cars_component, std::vector<vehicle::Car*> cars,
                                                std::vector<const AeroCoefficientTable*> tables, std::vector<double> lengths, double start_time)
@@ -57,10 +81,7 @@ AerodynamicLoadsOnCars::AerodynamicLoadsOnCars(std::string name, const Aerodynam
   }
   loads_.resize(cars_.size());
   filtered_.assign(2 * cars_.size(), 0.0);
-  for (vehicle::Car* c : cars_) {
-    auto l = c->attachedLoad();
-    for (auto& b : l) b.fill(0.0);
-  }
+  for (vehicle::Car* c : cars_) slots_.push_back(c->attachedSlot("aerodynamics"));
 }
 
 void AerodynamicLoadsOnCars::exchange(double t) {
@@ -104,12 +125,12 @@ void AerodynamicLoadsOnCars::exchange(double t) {
       out[1] = y - (q[5] * x - q[3] * zz);
       out[2] = zz - (q[3] * y - q[4] * x);
     };
-    vehicle::BodyLoad& target = car.attachedLoad()[static_cast<std::size_t>(cb)];
+    vehicle::BodyLoad& target = car.attachedLoad(slots_[i])[static_cast<std::size_t>(cb)];
     double f[3], m[3];
     rotate(g[0], g[1], g[2], f);
     rotate(g[3], g[4], g[5], m);
-    // The carbody's attached load is this coupling's alone (the case check refuses pantographs on
-    // the cars of an aerodynamic run: PantographsOnCars overwrites the same loads).
+    // This coupling's own slot of the carbody's attached load (a pantograph's base reaction on the
+    // same roof has its own: the car adds them).
     target = {f[0], f[1], f[2], m[0], m[1], m[2]};
   }
   filter_started_ = true;

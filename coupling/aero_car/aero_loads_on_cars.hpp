@@ -18,9 +18,9 @@
 //  - the loads move to the carbody CoG G, F_G = F, M_G = M_R + (r_R − r_G) × F, with r_G the CoG's
 //    displaced position (x0, q_y, height + q_z) in the carbody's track frame, and are rotated into
 //    the carbody's own axes (small rotations, v_body = v − θ × v, as the car model's attachments);
-//    they are Car::attachedLoad() of the carbody, held over the interval (this coupling's alone:
-//    the case check refuses pantographs on the cars of an aerodynamic run, whose coupling writes
-//    the same loads).
+//    they are the carbody's attached load in this coupling's own slot ("aerodynamics"), held over
+//    the interval; a pantograph's base reaction on the same roof (coupling/pantograph_car) has its
+//    slot, and the car adds the two.
 // Options: `ramp` (s) fades the loads in with a half-cosine from the start time (a quasi-static
 // run: the car settles into its equilibrium under the mean load without a step); `admittance`
 // low-passes the relative air velocity per car with a first-order filter of time constant
@@ -74,7 +74,9 @@ struct AerodynamicsConfig {
     v.optional("ground", ground, {"-", "Ground configuration: flat, ballast, embankment, viaduct or viaduct_barrier; every table must be for it (its '# ground:' line)"});
     v.check(ground == "flat" || ground == "ballast" || ground == "embankment" || ground == "viaduct" || ground == "viaduct_barrier", "ground",
             "must be flat, ballast, embankment, viaduct or viaduct_barrier");
-    v.optional("ground_height", ground_height, {"m", "Top of rail above the surrounding ground (viaduct deck, embankment); the wind is sampled at ground_height + reference_height above the ground"}, s::nonNegative());
+    v.optional("ground_height", ground_height,
+               {"m", "Top of rail above the surrounding ground: on a viaduct the deck height (pier + bearing + girder + track), on an embankment its crest; the wind (whose profile is referred to the ground) is sampled at ground_height + reference_height. Must be > 0 for the viaduct, viaduct_barrier and embankment grounds"},
+               s::nonNegative());
     v.optional("reference_height", reference_height, {"m", "Height above the top of rail where each car samples the wind (EN 14067-6 refers its wind to 4 m)"}, s::positive());
     v.optional("air_density", air_density, {"kg/m^3", "Air density rho"}, s::positive());
     v.optional("lee_rail_arm", lee_rail_arm, {"m", "b0, half the distance of the wheel-rail contact points (EN 14067-6: 0.75 m at standard gauge)"}, s::positive());
@@ -102,6 +104,20 @@ CarAeroLoad quasiSteadyLoad(const AeroCoefficientTable& table, const wind::Appar
 
 // (F, M_R) about R to (F, M_G) about G: M_G = M_R + d × F with d = r_R − r_G.
 std::array<double, 6> transferLoad(const std::array<double, 6>& at_r, const vehicle::Vec3& d);
+
+class AerodynamicLoadsOnCars;
+
+// The coupling for the cars of a case (the composition root's one call): reads each position's
+// table once into `tables` (shared when two positions name the same file), checks that every
+// table is for the case's ground configuration and its car position (InputError
+// "file:1:1: aerodynamics.tables.<position>: …"), and gives car i the head table (i = 0), the
+// tail table (the last car of a train) or the middle table. The cars' component may be on rigid
+// track or added by the track assembly: the scheduler runs the coupling before the cars advance
+// either way (its target is the cars' component).
+std::unique_ptr<AerodynamicLoadsOnCars> makeAerodynamicLoadsOnCars(const AerodynamicsConfig& config, const wind::WindField& wind,
+                                                                   const Component& cars_component, std::vector<vehicle::Car*> cars,
+                                                                   std::vector<double> lengths, double start_time,
+                                                                   std::vector<std::unique_ptr<AeroCoefficientTable>>& tables);
 
 class AerodynamicLoadsOnCars final : public Coupling {
  public:
@@ -134,6 +150,7 @@ class AerodynamicLoadsOnCars final : public Coupling {
   std::vector<vehicle::Car*> cars_;
   std::vector<const AeroCoefficientTable*> tables_;
   std::vector<double> lengths_;
+  std::vector<int> slots_;  // each car's attached-load slot of this coupling
   double start_time_;
   std::vector<CarAeroLoad> loads_;
   std::vector<double> filtered_;  // admittance: per car (w_x, w_y), and a flag row

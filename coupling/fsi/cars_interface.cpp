@@ -15,8 +15,8 @@ CarsAeroInterface::CarsAeroInterface(std::vector<vehicle::Car*> cars, const std:
     it.carbody = d.carbody;
     const vehicle::CarBody& b = d.bodies[static_cast<std::size_t>(d.carbody)];
     it.arm = {reference_point[0] - b.x0, reference_point[1], reference_point[2] - b.height};
+    it.slot = c->attachedSlot("fsi");  // this interface's own attached-load slot
     items_.push_back(it);
-    for (auto& l : c->attachedLoad()) l.fill(0.0);  // switches the attached loads on
   }
 }
 
@@ -50,7 +50,7 @@ void CarsAeroInterface::writeLoads(const Vector& loads) {
     const V3 MG{l[3] + rf[0], l[4] + rf[1], l[5] + rf[2]};
     const V3 th{q[3], q[4], q[5]};
     const V3 tf = cross(th, F), tm = cross(th, MG);
-    vehicle::BodyLoad& b = it.car->attachedLoad()[static_cast<std::size_t>(it.carbody)];
+    vehicle::BodyLoad& b = it.car->attachedLoad(it.slot)[static_cast<std::size_t>(it.carbody)];
     for (std::size_t j = 0; j < 3; ++j) {
       b[j] = F[j] - tf[j];
       b[3 + j] = MG[j] - tm[j];

@@ -35,6 +35,7 @@ class CarsAeroInterface final : public FsiStructure {
     vehicle::Car* car = nullptr;
     int carbody = 0;
     vehicle::Vec3 arm{};  // R − G at rest, car axes, m
+    int slot = -1;        // the car's attached-load slot of this interface ("fsi")
   };
   std::vector<Item> items_;
   std::vector<vehicle::Car*> cars_;

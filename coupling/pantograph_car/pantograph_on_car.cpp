@@ -33,25 +33,26 @@ PantographsOnCars::PantographsOnCars(std::string name, int interval, const Compo
                          ", " + std::to_string(pc.mount.y) + ", " + std::to_string(pc.mount.height) +
                          "] m (car coordinates): add one, so that the base follows the carbody's elastic motion there");
     }
+    m.slot = m.car->attachedSlot("pantograph_base");
     mounts_.push_back(m);
     targets_.push_back(p);
-    if (std::find(loaded_.begin(), loaded_.end(), m.car) == loaded_.end()) loaded_.push_back(m.car);
+    if (std::find(loaded_.begin(), loaded_.end(), m.car) == loaded_.end()) loaded_.push_back(m.car), loaded_slots_.push_back(m.slot);
     // At rest the strips stand over the mount: the first contact exchange sees it.
     p->setBaseLateral(m.mount_y);
   }
   if (mounts_.empty()) throw std::invalid_argument("coupling '" + this->name() + "': no pantograph stands on a car");
-  for (vehicle::Car* c : loaded_) {
-    for (auto& l : c->attachedLoad()) l.fill(0.0);
-    for (double& l : c->attachedModalLoad()) l = 0.0;
+  for (std::size_t i = 0; i < loaded_.size(); ++i) {
+    for (auto& l : loaded_[i]->attachedLoad(loaded_slots_[i])) l.fill(0.0);
+    for (double& l : loaded_[i]->attachedModalLoad(loaded_slots_[i])) l = 0.0;
   }
 }
 
 std::vector<const Component*> PantographsOnCars::targets() const { return targets_; }
 
 void PantographsOnCars::exchange(double) {
-  for (vehicle::Car* c : loaded_) {
-    for (auto& l : c->attachedLoad()) l.fill(0.0);
-    for (double& l : c->attachedModalLoad()) l = 0.0;
+  for (std::size_t i = 0; i < loaded_.size(); ++i) {
+    for (auto& l : loaded_[i]->attachedLoad(loaded_slots_[i])) l.fill(0.0);
+    for (double& l : loaded_[i]->attachedModalLoad(loaded_slots_[i])) l = 0.0;
   }
   for (Mount& m : mounts_) {
     const vehicle::Car& car = *m.car;
@@ -87,12 +88,12 @@ void PantographsOnCars::exchange(double) {
     // The reaction at the same instant, from the base motion just set.
     m.force = pan.model().baseForce(pan.displacement(), pan.velocity());
     const double fz = -m.force;
-    vehicle::BodyLoad& l = m.car->attachedLoad()[static_cast<std::size_t>(m.carbody)];
+    vehicle::BodyLoad& l = m.car->attachedLoad(m.slot)[static_cast<std::size_t>(m.carbody)];
     l[2] += fz;
     l[3] += P[1] * fz;   // (P × f)_x = P_y f_z
     l[4] -= P[0] * fz;   // (P × f)_y = −P_x f_z
     if (flex && m.flex_point >= 0) {
-      const std::span<double> modal = m.car->attachedModalLoad();
+      const std::span<double> modal = m.car->attachedModalLoad(m.slot);
       for (int k = 0; k < nm; ++k) modal[static_cast<std::size_t>(k)] += flex->displacement[static_cast<std::size_t>(m.flex_point * nm + k)][2] * fz;
     }
   }

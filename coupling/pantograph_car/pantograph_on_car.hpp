@@ -17,7 +17,8 @@
 //    F_b = F0 + k(z_b − z_low) + c(ż_b − ż_low) the force of the base on the pantograph's lowest
 //    stage at the same instant (PantographModel::baseForce), its moment P × (−F_b ẑ) about the
 //    CoG, and on a flexible carbody the generalised forces −F_b Φ_k,z(mount) — vehicle::Car's
-//    attached loads, which add to the train's car-end loads.
+//    attached loads (this coupling's own slot, "pantograph_base": other couplings — the
+//    aerodynamic loads — write theirs), which add to the train's car-end loads.
 // The pantograph model is vertical only: the contact friction and any aerodynamic drag are not
 // passed to the roof. The strips' chainage is the car's (x0 + speed·t, case_config.hpp sets
 // them): the carbody's own longitudinal displacement (mm to cm in a train) is left out of the
@@ -77,11 +78,13 @@ class PantographsOnCars final : public Coupling {
     double mount_y = 0;              // m
     int flex_point = -1;
     double force = 0;                // N
+    int slot = -1;                   // the car's attached-load slot of this coupling
   };
   const Component& cars_component_;
   std::vector<const Component*> targets_;
   std::vector<Mount> mounts_;
   std::vector<vehicle::Car*> loaded_;  // the cars carrying at least one pantograph (each once)
+  std::vector<int> loaded_slots_;      // their attached-load slots
 };
 
 }  // namespace hstsim::coupling

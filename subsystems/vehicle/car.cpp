@@ -55,13 +55,44 @@ void Car::evaluateAt(double t, const double* q, const double* v, const double* z
   evaluate(t, q, v, z, external_.data(), external_modal_.data(), a, zdot);
 }
 
+int Car::attachedSlot(const std::string& owner) {
+  for (std::size_t i = 0; i < slots_.size(); ++i)
+    if (slots_[i].owner == owner) return static_cast<int>(i);
+  slots_.push_back({owner, std::vector<BodyLoad>(external_.size(), BodyLoad{}), std::vector<double>(external_modal_.size(), 0.0)});
+  return static_cast<int>(slots_.size() - 1);
+}
+
+void Car::sumAttached() const {
+  // Slot 0 first, then the others in their order: one slot is its loads bitwise.
+  for (std::size_t i = 0; i < attached_.size(); ++i) {
+    attached_[i] = slots_.empty() ? BodyLoad{} : slots_[0].loads[i];
+    for (std::size_t s = 1; s < slots_.size(); ++s)
+      for (std::size_t k = 0; k < 6; ++k) attached_[i][k] += slots_[s].loads[i][k];
+  }
+  for (std::size_t k = 0; k < attached_modal_.size(); ++k) {
+    attached_modal_[k] = slots_.empty() ? 0.0 : slots_[0].modal[k];
+    for (std::size_t s = 1; s < slots_.size(); ++s) attached_modal_[k] += slots_[s].modal[k];
+  }
+}
+
+const std::vector<BodyLoad>& Car::attachedLoads() const {
+  sumAttached();
+  return attached_;
+}
+
+const std::vector<double>& Car::attachedModalLoads() const {
+  sumAttached();
+  return attached_modal_;
+}
+
 void Car::evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, const double* external_modal, double* a,
                    double* zdot) const {
   try {
     if (!(speedAt(t) > 0)) throw std::runtime_error("the car has come to a stop (speed " + std::to_string(speedAt(t)) + " m/s)");
     double f, df;
     rampAt(t, f, df);
-    if (attached_active_) {
+    if (!slots_.empty()) {
+      sumAttached();
       for (std::size_t i = 0; i < combined_.size(); ++i)
         for (std::size_t k = 0; k < 6; ++k) combined_[i][k] = (external ? external[i][k] : 0.0) + attached_[i][k];
       for (std::size_t k = 0; k < combined_modal_.size(); ++k) combined_modal_[k] = (external_modal ? external_modal[k] : 0.0) + attached_modal_[k];
@@ -84,7 +115,8 @@ void Car::rhs(double t, const double* y, double* ydot) const {
   rampAt(t, f, df);
   const BodyLoad* external = external_.data();
   const double* external_modal = external_modal_.data();
-  if (attached_active_) {
+  if (!slots_.empty()) {
+    sumAttached();
     for (std::size_t i = 0; i < combined_.size(); ++i)
       for (std::size_t k = 0; k < 6; ++k) combined_[i][k] = external_[i][k] + attached_[i][k];
     for (std::size_t k = 0; k < combined_modal_.size(); ++k) combined_modal_[k] = external_modal_[k] + attached_modal_[k];
@@ -217,11 +249,11 @@ void Car::saveState(StateArchive& a, const std::string& p) const {
   for (const auto& l : external_) loads.insert(loads.end(), l.begin(), l.end());
   a.putReals(p + "external_load", loads);
   if (!external_modal_.empty()) a.putReals(p + "external_modal_load", external_modal_);
-  if (attached_active_) {  // the accelerations at the checkpoint were evaluated with them
+  for (const AttachedSlot& slot : slots_) {  // the accelerations at the checkpoint were evaluated with them
     std::vector<double> att;
-    for (const auto& l : attached_) att.insert(att.end(), l.begin(), l.end());
-    a.putReals(p + "attached_load", att);
-    if (!attached_modal_.empty()) a.putReals(p + "attached_modal_load", attached_modal_);
+    for (const auto& l : slot.loads) att.insert(att.end(), l.begin(), l.end());
+    a.putReals(p + "attached_load/" + slot.owner, att);
+    if (!slot.modal.empty()) a.putReals(p + "attached_modal_load/" + slot.owner, slot.modal);
   }
   if (derailment_.occurred) {
     const Derailment& d = derailment_;
@@ -248,13 +280,13 @@ void Car::loadState(const StateArchive& a, const std::string& p) {
     const auto& modal = a.reals(p + "external_modal_load", static_cast<std::int64_t>(external_modal_.size()));
     external_modal_.assign(modal.begin(), modal.end());
   }
-  if (attached_active_) {  // the coupling that attached them has switched them on again
-    const auto& att = a.reals(p + "attached_load", static_cast<std::int64_t>(6 * attached_.size()));
-    for (std::size_t i = 0; i < attached_.size(); ++i)
-      for (std::size_t k = 0; k < 6; ++k) attached_[i][k] = att[6 * i + k];
-    if (!attached_modal_.empty()) {
-      const auto& modal = a.reals(p + "attached_modal_load", static_cast<std::int64_t>(attached_modal_.size()));
-      attached_modal_.assign(modal.begin(), modal.end());
+  for (AttachedSlot& slot : slots_) {  // the couplings that own them have asked for their slots again
+    const auto& att = a.reals(p + "attached_load/" + slot.owner, static_cast<std::int64_t>(6 * slot.loads.size()));
+    for (std::size_t i = 0; i < slot.loads.size(); ++i)
+      for (std::size_t k = 0; k < 6; ++k) slot.loads[i][k] = att[6 * i + k];
+    if (!slot.modal.empty()) {
+      const auto& modal = a.reals(p + "attached_modal_load/" + slot.owner, static_cast<std::int64_t>(slot.modal.size()));
+      slot.modal.assign(modal.begin(), modal.end());
     }
   }
   derailment_ = {};

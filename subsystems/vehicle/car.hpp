@@ -92,19 +92,25 @@ class Car final : private FirstOrderSystem {
   // a rigid carbody): Σ Φ_k(P)·F over the points P where they act.
   std::span<double> externalModalLoad() { return external_modal_; }
   // Loads from couplings outside the component that integrates the car (a pantograph's base
-  // reaction on the roof, coupling/pantograph_car), per body in its own axes (force, moment
-  // about the CoG) and per carbody mode, held over a macro step and added to the external loads
-  // (which the car's own component — the train's car ends — overwrites). The first call switches
-  // them on; a car that never asks adds nothing (same bits as before).
-  std::span<BodyLoad> attachedLoad() {
-    attached_active_ = true;
-    return attached_;
-  }
-  std::span<double> attachedModalLoad() {
-    attached_active_ = true;
-    return attached_modal_;
-  }
-  const std::vector<BodyLoad>& attachedLoads() const { return attached_; }
+  // reaction on the roof, coupling/pantograph_car; the aerodynamic loads, coupling/aero_car; a
+  // fluid side, coupling/fsi), per body in its own axes (force, moment about the CoG) and per
+  // carbody mode, held over a macro step and added to the external loads (which the car's own
+  // component — the train's car ends — overwrites). Each coupling owns a named slot: it asks for
+  // it once (attachedSlot, at its construction: allocates), then writes only that slot's loads at
+  // its exchanges, so several couplings combine. The car adds the slots in the order they were
+  // created (a fixed order: the same bits for any thread count and after a restart), and each
+  // slot is in the checkpoint. A car without slots adds nothing (same bits as before); with one
+  // slot the sum is that slot's loads bitwise.
+  int attachedSlot(const std::string& owner);
+  std::span<BodyLoad> attachedLoad(int slot) { return slots_.at(static_cast<std::size_t>(slot)).loads; }
+  std::span<double> attachedModalLoad(int slot) { return slots_.at(static_cast<std::size_t>(slot)).modal; }
+  const std::vector<BodyLoad>& attachedLoad(int slot) const { return slots_.at(static_cast<std::size_t>(slot)).loads; }
+  const std::vector<double>& attachedModalLoad(int slot) const { return slots_.at(static_cast<std::size_t>(slot)).modal; }
+  std::size_t attachedSlotCount() const { return slots_.size(); }
+  const std::string& attachedSlotName(int slot) const { return slots_.at(static_cast<std::size_t>(slot)).owner; }
+  // The sum over the slots (what the equations of motion add), per body and per carbody mode.
+  const std::vector<BodyLoad>& attachedLoads() const;
+  const std::vector<double>& attachedModalLoads() const;
 
   void setInitialState(const Vector& q, const Vector& v);  // default zero: the static equilibrium on straight track
   void initialize(double t0);
@@ -161,9 +167,16 @@ class Car final : private FirstOrderSystem {
   std::vector<RailMotion> rail_input_;
   std::vector<BodyLoad> external_;
   std::vector<double> external_modal_;
-  std::vector<BodyLoad> attached_;
-  std::vector<double> attached_modal_;
-  bool attached_active_ = false;
+  struct AttachedSlot {
+    std::string owner;
+    std::vector<BodyLoad> loads;
+    std::vector<double> modal;
+  };
+  std::vector<AttachedSlot> slots_;
+  // The slots' sum (attachedLoads), formed on demand (sized once: no allocation per step).
+  mutable std::vector<BodyLoad> attached_;
+  mutable std::vector<double> attached_modal_;
+  void sumAttached() const;
   // external + attached, formed in evaluate() (sized once: no allocation per step).
   mutable std::vector<BodyLoad> combined_;
   mutable std::vector<double> combined_modal_;

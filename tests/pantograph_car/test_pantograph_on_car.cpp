@@ -162,6 +162,57 @@ TEST(PantographOnCar, OnACarStandingStillTheRunIsBitwiseTheFixedBaseRun) {
   EXPECT_EQ(l[4], -8.75 * F);  // −P_x f_z with P_x = −8.75 m, f_z = −F
 }
 
+namespace {
+const std::string kWind = kSrc + "/tests/pantograph_car/cases/two_cars_pantograph_wind.yaml";
+}  // namespace
+
+// Two couplings on one carbody (the car's attached load as named slots): the rear car carries the
+// pantograph's base reaction (slot "pantograph_base") and the aerodynamic load (slot
+// "aerodynamics"). At every step the load the car's equations add is the sum of the two slots
+// bitwise (slot order, one addition per component), the pantograph's slot is exactly its own
+// base reaction (−F_b ẑ and its moment, as without wind), and the aerodynamic slot is the
+// coupling's load about R moved to the CoG — both couplings' loads reach the carbody unchanged by
+// the other.
+TEST(PantographOnCar, AerodynamicLoadAndPantographBaseReactionAddOnTheCarbody) {
+  const app::CaseConfig cfg = app::loadCase(kWind, {});
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  const vehicle::Car& car = sim.multibodyTrain()->car(1);
+  ASSERT_EQ(car.attachedSlotCount(), 2u);
+  int pan = -1, aero = -1;
+  for (int s = 0; s < 2; ++s) (car.attachedSlotName(s) == "pantograph_base" ? pan : aero) = s;
+  ASSERT_GE(pan, 0);
+  ASSERT_EQ(car.attachedSlotName(aero), "aerodynamics");
+  const int cb = car.model().description().carbody;
+  const auto cbi = static_cast<std::size_t>(cb);
+  const double Px = 8.75 - car.model().description().bodies[cbi].x0, Py = 0.1;
+  double side = 0;
+  for (long k = 0; k < steps(cfg); ++k) {
+    sim.scheduler().step();
+    const auto& sum = car.attachedLoads();
+    const auto& a = car.attachedLoad(pan);
+    const auto& b = car.attachedLoad(aero);
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      for (std::size_t c = 0; c < 6; ++c) ASSERT_EQ(sum[i][c], a[i][c] + b[i][c]) << "body " << i << " component " << c << " step " << k;
+    const double F = sim.pantographBase()->baseForce(0);
+    EXPECT_EQ(a[cbi][2], -F);
+    EXPECT_EQ(a[cbi][3], Py * -F);
+    EXPECT_EQ(a[cbi][4], -Px * -F);
+    EXPECT_EQ(a[cbi][0], 0.0);
+    EXPECT_EQ(a[cbi][1], 0.0);
+    // The aerodynamic side force (wind from the left: towards −y) is on the carbody, in its slot only.
+    EXPECT_EQ(b[cbi][0] == 0.0 && b[cbi][1] == 0.0, k == 0) << "the ramp starts from zero at the first exchange";
+    side = b[cbi][1];
+  }
+  const double Fy = sim.aerodynamicLoads()->load(1).at_reference[1];
+  std::printf("[figure] rear car at the end: aerodynamic side force %.1f N (about R), in the carbody's slot %.1f N; base force %.1f N\n", Fy,
+              side, sim.pantographBase()->baseForce(0));
+  EXPECT_LT(Fy, -1e3);
+  // The carbody's axes are rotated by its small roll and yaw (≈ 1e-3 rad): the side force there is
+  // the track-axes one to 1 %.
+  EXPECT_NEAR(side, Fy, 0.01 * std::abs(Fy));
+}
+
 TEST(PantographOnCar, BaseReactionIsMinusTheBaseForceAndMovesTheCarbodyByNewtonsLaw) {
   Rig rig(app::loadCase(kOnCar, shortSection(0.3)), true);
   const auto& pc = rig.pantograph->model().config();
@@ -344,7 +395,7 @@ TEST(PantographOnCar, OnAFlexibleCarbodyTheBaseFollowsTheModalPointAndLoadsTheMo
   for (double m : modal) EXPECT_EQ(m, 0.0);
   std::vector<double> expected(static_cast<std::size_t>(nm));
   for (int k = 0; k < nm; ++k) expected[static_cast<std::size_t>(k)] = fx.displacement[static_cast<std::size_t>(j * nm + k)][2] * -F;
-  const std::span<double> att = car.attachedModalLoad();
+  const std::vector<double>& att = car.attachedModalLoads();
   for (int k = 0; k < nm; ++k) EXPECT_EQ(att[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)]) << "mode " << k;
 }
 

@@ -40,3 +40,25 @@ TEST(PantographOnCarCli, RestartsBitwiseAndIsIndependentOfTheThreadCount) {
   EXPECT_NEAR(base(0, 1), 0.1, 0.01);
   EXPECT_GT(force.col(0).minCoeff(), 0.0);
 }
+
+// The pantograph's base reaction and the aerodynamic load on the same carbody (two slots of the
+// car's attached load, both in the checkpoint) and the pantograph's uplift from the apparent wind
+// (its air speed in the checkpoint): kill -9 at step 150, restart from the checkpoint at step 100,
+// results bitwise the uninterrupted run's; and bitwise the same on two threads (Jacobi order).
+TEST(PantographOnCarCli, WithAerodynamicLoadsOnTheSameCarbodyRestartsBitwise) {
+  const std::string c = "cases/two_cars_pantograph_wind.yaml";
+  const fs::path ref = scratch("wind_ref"), killed = scratch("wind_killed"), two = scratch("wind_two");
+  const auto r = runHstsim("run " + c + " -q --threads 1 -o '" + ref.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=150").code, 137);
+  const auto kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  const auto t2 = runHstsim("run " + c + " -q --threads 2 -o '" + two.string() + "'");
+  ASSERT_EQ(t2.code, 0) << t2.err;
+  expectIdenticalResults(ref / "results.h5", two / "results.h5");
+  // Both loads were there: the base pushed up and the cars felt the side force.
+  const hstsim::io::ResultsReader res(ref / "results.h5");
+  EXPECT_GT(res.read("pantograph/base_force").col(0).minCoeff(), 0.0);
+  EXPECT_LT(res.read("aerodynamics/multibody_train/car_1/aerodynamic_force").col(1).minCoeff(), -1e3);  // from 0 at the ramp start
+}

@@ -13,6 +13,7 @@
 
 #include "app/runner.hpp"
 #include "app/simulation.hpp"
+#include "hstsim/core/signal.hpp"
 #include "subsystems/vehicle/car_model.hpp"
 
 namespace {
@@ -361,4 +362,117 @@ TEST(TrainTrack, EarthquakeWithWavePassageReachesTheWheelsThroughTheTrack) {
     sim.scheduler().step();
     for (std::size_t c = 0; c < t.carCount(); ++c) ASSERT_FALSE(t.car(c).derailment().occurred) << "car " << c << " at step " << k;
   }
+}
+
+namespace {
+
+const std::string kCrosswindCase = std::string(HSTSIM_SOURCE_DIR) + "/tests/train_track/cases/two_cars_viaduct_crosswind.yaml";
+
+// One crosswind run's record, every macro step.
+struct CrosswindRun {
+  std::vector<std::vector<double>> unloading;  // per bogie of the train, the mean windward ΔQ/Q0 every step
+  double rail_lateral = 0;         // at the end: Σ lateral loads handed to the rails, N (+y)
+  double wheel_lateral = 0;        // at the end: Σ lateral contact forces on the wheels, N (+y)
+  double aero_lateral = 0;         // at the end: Σ aerodynamic side forces on the cars, N (+y, track axes)
+  double inertia_lateral = 0;      // at the end: Σ m ÿ over every body of the train, N
+};
+
+// Wind from the left: the windward wheels are the left ones (side 0). Bogie b of a car carries
+// wheelsets 2b and 2b + 1.
+CrosswindRun runCrosswind(const std::vector<std::string>& overrides, bool with_track) {
+  app::CaseConfig cfg = app::loadCase(kCrosswindCase, overrides);
+  if (!with_track) cfg.track.reset(), cfg.bridge.reset();
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  const train::MultibodyTrain& train = *sim.multibodyTrain();
+  EXPECT_EQ(with_track, sim.track() != nullptr);
+  EXPECT_NE(sim.aerodynamicLoads(), nullptr);
+  CrosswindRun r;
+  const auto steps = static_cast<long>(std::lround(cfg.simulation.duration / cfg.simulation.macro_step));
+  for (long k = 0; k < steps; ++k) {
+    sim.scheduler().step();
+    std::size_t bogie = 0;
+    for (std::size_t c = 0; c < train.carCount(); ++c) {
+      const vehicle::Car& car = train.car(c);
+      const auto& contact = car.workspace().contact;
+      for (std::size_t b = 0; 2 * b + 1 < contact.size(); ++b) {
+        double mean = 0;
+        for (std::size_t w = 2 * b; w < 2 * b + 2; ++w) {
+          const double Q0 = car.model().staticWheelLoad(static_cast<int>(w), 0);
+          mean += 0.5 * (Q0 - contact[w].wheel[0].force[2]) / Q0;
+        }
+        if (r.unloading.size() <= bogie) r.unloading.emplace_back();
+        r.unloading[bogie++].push_back(mean);
+      }
+    }
+  }
+  for (std::size_t c = 0; c < train.carCount(); ++c) {
+    const vehicle::Car& car = train.car(c);
+    for (const auto& w : car.workspace().contact)
+      for (const auto& f : w.wheel) r.wheel_lateral += f.force[1];
+    const auto& bodies = car.model().description().bodies;
+    for (std::size_t i = 0; i < bodies.size(); ++i) r.inertia_lateral += bodies[i].mass * car.a()(static_cast<Index>(6 * i + 1));
+    r.aero_lateral += sim.aerodynamicLoads()->load(c).at_reference[1];
+  }
+  if (with_track)
+    for (const track::RailLoad& l : sim.track()->wheel_forces->loads()) r.rail_lateral += l.lateral;
+  return r;
+}
+
+}  // namespace
+
+// Aerodynamic loads on the cars on the flexible line (coupling/aero_car through the track
+// assembly): the two cars on a very stiff track on a very stiff viaduct (rails, pads, mortar, slabs
+// and girders 1000 times stiffer, rigid piers and bearings) under a constant crosswind, ramped in
+// over 0.4 s, against the same cars on rigid track under the same wind (the same deck height, so
+// the same air), perfect rails:
+//  - the EN 14067-6 quantity, each bogie's mean windward ΔQ/Q0 after the criterion's 2 Hz
+//    low-pass, agrees at every step within 0.02: the rigid-limit bound (2 % of the wheel
+//    force, VeryStiffTrackReproducesTheRigidTrack) in units of Q0. Measured 0.0095 over the run
+//    and 0.0056 at its end (values ≈ 0.40); the unfiltered series differ by up to 0.032 (the stiff
+//    track's support passing and window shifts);
+//  - the wind load reaches the rails: the lateral loads handed to the rails are the wheels'
+//    contact forces (the exchange loses nothing: 1e-9 of the side force) and balance the
+//    aerodynamic side force less the train's lateral inertia Σ m ÿ (Newton for the whole train,
+//    the car ends internal; 0.2 s after the ramp the carbodies still sway). The car model's
+//    equations are linearised about the track frame: the load turned into the rolled carbody's
+//    axes tilts the lift (≈ 25 kN on the two cars) by the roll (≈ 0.02 rad), ≈ 0.5 kN against a
+//    side force of 72 kN: bound 2 % of the side force.
+TEST(TrainTrack, CrosswindOnAVeryStiffViaductGivesTheRigidTrackUnloadingAndReachesTheRails) {
+  const std::vector<std::string> stiff = {
+      "line.irregularity.scale=0",
+      "track.rail.section.youngs_modulus=2.059e14",          "track.rail.section.shear_modulus=7.9e13",
+      "track.rail.fasteners.vertical_stiffness=6.0e10",      "track.rail.fasteners.lateral_stiffness=1.5e10",
+      "track.slab.mortar.vertical_stiffness=9.0e11",         "track.slab.mortar.horizontal_stiffness=1.0e11",
+      "track.slab.youngs_modulus=3.9e13",
+      "bridge.girder.youngs_modulus=3.45e13",                "bridge.girder.shear_modulus=1.4375e13",
+      "bridge.piers.model=rigid",                            "bridge.bearings.rigid=true",
+      "track.rail.modes.max_frequency_vertical=63246",       "track.rail.modes.max_frequency_lateral=31623",
+      "track.rail.modes.max_frequency_torsion=31623",
+      "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4"};
+  const CrosswindRun flex = runCrosswind(stiff, true);
+  const CrosswindRun rigid = runCrosswind({"line.irregularity.scale=0"}, false);
+  ASSERT_EQ(flex.unloading.size(), 4u);
+  ASSERT_EQ(rigid.unloading.size(), 4u);
+  const double fs = 1.0 / 1.0e-4;  // the macro step
+  double diff = 0, raw = 0, end_flex = 0, end_rigid = 0;
+  for (std::size_t b = 0; b < 4; ++b) {
+    ASSERT_EQ(flex.unloading[b].size(), rigid.unloading[b].size());
+    const std::vector<double> f = signal::lowpassZeroPhase(flex.unloading[b], fs, 2.0), g = signal::lowpassZeroPhase(rigid.unloading[b], fs, 2.0);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      diff = std::max(diff, std::abs(f[i] - g[i]));
+      raw = std::max(raw, std::abs(flex.unloading[b][i] - rigid.unloading[b][i]));
+    }
+    end_flex = std::max(end_flex, f.back());
+    end_rigid = std::max(end_rigid, g.back());
+  }
+  std::printf("[figure] crosswind, very stiff viaduct vs rigid track: bogie mean windward dQ/Q0 (2 Hz) at the end %.4f / %.4f, "
+              "largest difference %.2e (unfiltered %.2e)\n", end_flex, end_rigid, diff, raw);
+  std::printf("[figure] lateral balance: rails %.1f N, wheels %.1f N, aerodynamic side force %.1f N, inertia %.1f N\n", flex.rail_lateral,
+              flex.wheel_lateral, flex.aero_lateral, flex.inertia_lateral);
+  EXPECT_GT(end_rigid, 0.2);  // the wind unloads the windward wheels
+  EXPECT_LT(diff, 0.02);
+  const double F = std::abs(flex.aero_lateral);
+  EXPECT_NEAR(flex.rail_lateral, -flex.wheel_lateral, 1e-9 * F);
+  EXPECT_NEAR(flex.rail_lateral, flex.aero_lateral - flex.inertia_lateral, 0.02 * F);
 }
