@@ -114,7 +114,9 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get());
     std::vector<pantograph::Pantograph*> pans;
     // The working height: where the pantograph runs on average over the evaluation window,
-    // pressing with its static force (the wire's uplift under it included).
+    // pressing with its static force (the wire's uplift under it included). The force is the
+    // still-air one (F_aero at the running speed) even in a case with wind: the pantograph is
+    // adjusted for its running speed, not for the day's wind.
     const auto window = evaluationWindow(config_);
     for (auto pc : config_.pantographs) {
       if (pc.static_force_at_working_height) {
@@ -129,6 +131,9 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     }
     contact_ = std::make_unique<coupling::PantographCatenaryContact>("pantograph_contact", config_.couplings.pantograph_contact,
                                                                      *catenary_, pans);
+    // The pantographs' aerodynamic uplift from the apparent wind (head-wind component) when the
+    // case has wind; the wires' ground reference for the strips' height.
+    if (wind_) contact_->sampleWind(*wind_, config_.catenary->wind.rail_height);
     // Pantographs start pressed against the wire's static equilibrium, in force balance.
     contact_->seatPantographs(config_.simulation.start_time);
     // Gauss–Seidel order: the small pantographs first, then the catenary, both with the

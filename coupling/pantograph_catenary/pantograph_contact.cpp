@@ -108,10 +108,33 @@ double PantographCatenaryContact::penetration(std::size_t p, std::size_t i, doub
   return pan.model().stripHeight(i, pan.displacement()) - wire.z();
 }
 
+void PantographCatenaryContact::sampleWind(const wind::WindField& wind, double rail_height) {
+  wind_ = &wind;
+  rail_height_ = rail_height;
+}
+
+void PantographCatenaryContact::setAirSpeeds(std::size_t p, double t, const double* z) {
+  pantograph::Pantograph& pan = *pantographs_[p];
+  const double speed = pan.model().config().speed, dir = speed >= 0.0 ? 1.0 : -1.0;
+  const std::size_t n = pan.model().stripCount();
+  for (std::size_t i = 0; i < n; ++i) {
+    // The air's velocity relative to the strip, along −(running direction): a head wind (air
+    // moving against the travel, air.x < 0 for a pantograph running along +x) adds to the speed.
+    const wind::AirVelocity a = wind_->velocity(t, pan.model().stripPosition(i, t), rail_height_ + z[i]);
+    air_[i] = dir * (speed - a.x);
+  }
+  pan.setAirSpeed(std::span<const double>(air_.data(), n));
+}
+
 void PantographCatenaryContact::exchange(double t) {
   std::size_t k = 0;
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     pantograph::Pantograph& pan = *pantographs_[p];
+    if (wind_) {
+      std::array<double, pantograph::PantographModel::kMaxStrips> z{};
+      for (std::size_t i = 0; i < pan.model().stripCount(); ++i) z[i] = pan.model().stripHeight(i, pan.displacement());
+      setAirSpeeds(p, t, z.data());
+    }
     for (std::size_t i = 0; i < forces_[p].size(); ++i, ++k) {
       const double f = config_.stiffness * std::max(0.0, penetration(p, i, t, lateral_[p][i]));
       forces_[p][i] = f;
@@ -135,6 +158,12 @@ void PantographCatenaryContact::seatPantographs(double t0) {
     const auto& model = pan.model();
     pantograph::StaticEquilibrium eq;
     const Vector& q_cat = catenary_.staticState();
+    if (wind_) {
+      // Seated, the strips are at the wire: its static height is where they sample the air.
+      std::array<double, pantograph::PantographModel::kMaxStrips> z{};
+      for (std::size_t i = 0; i < model.stripCount(); ++i) z[i] = catenary_.model().contactWirePosition(model.stripPosition(i, t0), q_cat).z();
+      setAirSpeeds(p, t0, z.data());
+    }
     seatedStrips(model, [&](std::size_t i) { return catenary_.model().contactWirePosition(model.stripPosition(i, t0), q_cat).z(); },
                  config_.stiffness, eq);
     pan.setInitialState(eq.q, Vector::Zero(model.dofCount()));

@@ -7,12 +7,14 @@
 // friction μ·F acts along the wire in the direction of travel. Staggered exchange: the force
 // from the states at the start of the macro step is held over the step (numerics.md: the
 // contact frequency ≈ 14 Hz allows an exchange every 0.25–1 ms).
+#include <array>
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
+#include "subsystems/wind/wind_field.hpp"
 
 namespace hstsim::coupling {
 
@@ -55,6 +57,14 @@ class PantographCatenaryContact final : public Coupling {
   // contact forces set. Call before the scheduler's initialize().
   void seatPantographs(double t0);
 
+  // The case's wind for the pantographs' aerodynamic uplift: at every exchange (and when seating)
+  // each strip's F_aero(v) gets v = the air speed along its running direction, the running speed
+  // plus the along-track head-wind component of `wind` at the strip's chainage and height
+  // (rail_height + the strip's height above the rail; rail_height the top of rail above the
+  // ground, the catenary wires' catenary.wind.rail_height, so strips and wires see the same air).
+  // Without a call the uplift is evaluated at the running speed (still air), bitwise as before.
+  void sampleWind(const wind::WindField& wind, double rail_height);
+
   // Contact force per strip of pantograph p from the latest exchange, N.
   const std::vector<double>& contactForces(std::size_t p) const { return forces_[p]; }
 
@@ -63,7 +73,13 @@ class PantographCatenaryContact final : public Coupling {
   // states; `lateral` receives the wire's lateral position on the strip.
   double penetration(std::size_t p, std::size_t i, double t, double& lateral) const;
 
+  // The air speed along pantograph p's running direction at its strips (`wind_` set), at height z.
+  void setAirSpeeds(std::size_t p, double t, const double* z);
+
   PantographContactConfig config_;
+  const wind::WindField* wind_ = nullptr;
+  double rail_height_ = 0;
+  std::array<double, pantograph::PantographModel::kMaxStrips> air_{};
   catenary::Catenary& catenary_;
   std::vector<pantograph::Pantograph*> pantographs_;
   std::vector<std::vector<double>> forces_, lateral_;

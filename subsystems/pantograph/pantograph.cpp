@@ -86,6 +86,7 @@ void Pantograph::saveState(StateArchive& archive) const {
   const double base[2] = {model_.baseDisplacement(), model_.baseVelocity()};
   archive.putReals(p + "base_motion", base);
   if (model_.config().car >= 0) archive.putReal(p + "base_lateral", model_.baseLateral());
+  if (model_.hasAirSpeed()) archive.putReals(p + "air_speed", model_.airSpeed());
 }
 
 void Pantograph::loadState(const StateArchive& archive) {
@@ -95,6 +96,7 @@ void Pantograph::loadState(const StateArchive& archive) {
   const auto& base = archive.reals(p + "base_motion", 2);
   model_.setBaseMotion(base[0], base[1]);
   if (model_.config().car >= 0) model_.setBaseLateral(archive.real(p + "base_lateral"));
+  if (archive.has(p + "air_speed")) model_.setAirSpeed(archive.reals(p + "air_speed", static_cast<std::int64_t>(model_.stripCount())));
   integrator_->loadState(archive, p);
 }
 

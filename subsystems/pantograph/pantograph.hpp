@@ -24,6 +24,7 @@ class Pantograph final : public Component {
   // Inputs (held over the coming step; no allocation).
   void setContactForces(std::span<const double> forces) { model_.setContactForces(forces); }
   void setContactLateral(std::span<const double> y) { model_.setContactLateral(y); }
+  void setAirSpeed(std::span<const double> v) { model_.setAirSpeed(v); }
   void setBaseMotion(double z, double zdot) { model_.setBaseMotion(z, zdot); }
   void setBaseLateral(double y) { model_.setBaseLateral(y); }
 

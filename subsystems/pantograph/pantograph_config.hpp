@@ -15,7 +15,12 @@
 // it to the next stage below (the last one to the base). The static uplift acts on the
 // lowest stage (the frame driven by the raising mechanism). The aerodynamic uplift
 // F_aero(v) = a·v² + b·v + c (v in m/s, F in N) acts on each collector strip (four_mass) or
-// on the head (two_mass, three_mass: the head is the single contact body).
+// on the head (two_mass, three_mass: the head is the single contact body). v is the running
+// speed in still air; in a case with wind it is the air speed along the running direction at the
+// strip, the running speed plus the along-track head-wind component of the case's WindField there
+// (coupling/pantograph_catenary): the standard's F(v) curve is measured in still air, so the
+// along-track relative speed is its consistent argument, and a crosswind's lateral component does
+// not enter it.
 #include <string>
 #include <vector>
 
@@ -70,7 +75,7 @@ struct CollectorStrip {
     v.required("mass", mass, {"kg", "Mass of the collector strip"}, s::positive());
     v.required("stiffness", stiffness, {"N/m", "Strip suspension stiffness to the head"}, s::positive());
     v.optional("damping", damping, {"N*s/m", "Strip suspension damping to the head"}, s::nonNegative());
-    v.section("aero", aero, {"", "Aerodynamic uplift on this strip, F = a v^2 + b v + c (v in m/s)"});
+    v.section("aero", aero, {"", "Aerodynamic uplift on this strip, F = a v^2 + b v + c (v in m/s: the running speed, plus the along-track head-wind component at the strip when the case has wind)"});
   }
 };
 
@@ -140,7 +145,7 @@ struct PantographConfig {
             model == PantographType::kTwoMass ? "two_mass needs exactly 2 stages (head, frame)"
                                               : "three_mass and four_mass need exactly 3 stages (head, upper frame, lower frame)");
     v.optional("static_uplift", static_uplift, {"N", "Static uplift force of the raising mechanism, on the lowest stage"}, s::nonNegative());
-    v.section("aero", aero, {"", "two_mass/three_mass: aerodynamic uplift on the head, F = a v^2 + b v + c (v in m/s)"});
+    v.section("aero", aero, {"", "two_mass/three_mass: aerodynamic uplift on the head, F = a v^2 + b v + c (v in m/s: the running speed, plus the along-track head-wind component at the strip when the case has wind; a crosswind's lateral component does not enter)"});
     v.list("strips", strips, {"", "four_mass: the front and the rear collector strip"});
     v.check(model == PantographType::kFourMass ? strips.size() == 2 : strips.empty(), "strips",
             model == PantographType::kFourMass ? "four_mass needs exactly 2 strips (front, rear)"

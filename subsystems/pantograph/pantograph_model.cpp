@@ -84,8 +84,16 @@ void PantographModel::assemble() {
 
 double PantographModel::aeroUplift(std::size_t strip) const {
   if (strip >= strips_) throw std::out_of_range("PantographModel::aeroUplift: no strip " + std::to_string(strip));
-  return config_.model == PantographType::kFourMass ? config_.strips[strip].aero.at(config_.speed)
-                                                     : config_.aero.at(config_.speed);
+  const double v = has_air_speed_ ? air_speed_[strip] : config_.speed;
+  return config_.model == PantographType::kFourMass ? config_.strips[strip].aero.at(v) : config_.aero.at(v);
+}
+
+void PantographModel::setAirSpeed(std::span<const double> v) {
+  if (v.size() != strips_)
+    throw std::invalid_argument("pantograph '" + config_.name + "': setAirSpeed needs " + std::to_string(strips_) + " values, got " +
+                                std::to_string(v.size()));
+  std::copy(v.begin(), v.end(), air_speed_.begin());
+  has_air_speed_ = true;
 }
 
 void PantographModel::setContactForces(std::span<const double> forces) {

@@ -93,8 +93,18 @@ class PantographModel final : public SecondOrderSystem {
   // Chainage of strip i at time t: x0 + speed·t (+ spacing/2 for the front, − for the rear strip).
   double position(double t) const { return config_.x0 + config_.speed * t; }
   double stripPosition(std::size_t strip, double t) const;
-  // Aerodynamic uplift on strip i at the configured speed, N (the head's for two/three-mass).
+  // Aerodynamic uplift on strip i, N (the head's for two/three-mass): F_aero(v) with v the air
+  // speed along the running direction at the strip (setAirSpeed) or, until one is set, the
+  // configured speed (still air).
   double aeroUplift(std::size_t strip) const;
+  // The air speed along the pantograph's running direction at each strip, m/s, held over a macro
+  // step: the running speed plus the along-track head-wind component of the case's wind at the
+  // strip (coupling/pantograph_catenary samples it). The F(v) curve of EN 50367 / EN 50318 is for
+  // still air, so the along-track relative speed is its consistent argument; a crosswind's lateral
+  // component does not enter it.
+  void setAirSpeed(std::span<const double> v);
+  bool hasAirSpeed() const { return has_air_speed_; }
+  std::span<const double> airSpeed() const { return std::span<const double>(air_speed_.data(), strips_); }
 
   // Lateral position of the contact point relative to the strip centre, m. True when within
   // ±strip_half_width; checkLateralContact throws SolverError (naming the pantograph, time,
@@ -125,6 +135,8 @@ class PantographModel final : public SecondOrderSystem {
   SparseMatrix M_, C_, K_;
   std::array<double, kMaxStrips> contact_{};
   std::array<double, kMaxStrips> lateral_{};
+  std::array<double, kMaxStrips> air_speed_{};
+  bool has_air_speed_ = false;
   double base_z_ = 0, base_zdot_ = 0, base_y_ = 0;
 };
 

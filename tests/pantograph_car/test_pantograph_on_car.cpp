@@ -213,6 +213,58 @@ TEST(PantographOnCar, AerodynamicLoadAndPantographBaseReactionAddOnTheCarbody) {
   EXPECT_NEAR(side, Fy, 0.01 * std::abs(Fy));
 }
 
+// The pantograph's aerodynamic uplift from the apparent wind (coupling/pantograph_catenary): with a
+// uniform head wind of U = 20 m/s (wind.mean.direction 0) the uplift on the strip is F_aero(v + U)
+// exactly — the same polynomial at the air speed the coupling forms, v − (−U) — at the seating and
+// at every exchange; a crosswind (direction 90°) leaves it F_aero(v) exactly (its along-track
+// component U cos 90° ≈ 1.2e-15 m/s is below half an ulp of v); and a case whose wind has zero
+// speed gives the no-wind run's contact force bitwise at every step (the same F_aero(v), the
+// wires' drag adding exact zeros).
+TEST(PantographOnCar, AerodynamicUpliftUsesTheApparentHeadWind) {
+  const std::vector<std::string> still = {"simulation.duration=0.05", "aerodynamics.ramp=0.0"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> o = still;
+    o.insert(o.end(), extra.begin(), extra.end());
+    return o;
+  };
+  for (const auto& [direction, head] : {std::pair{0.0, 20.0}, std::pair{90.0, 0.0}}) {
+    const app::CaseConfig cfg = app::loadCase(kWind, with({"wind.mean.direction=" + std::to_string(direction)}));
+    app::Simulation sim(cfg, 1);
+    const pantograph::PantographModel& m = sim.pantographs().at(0)->model();
+    const double v = m.config().speed;
+    const double expected = m.config().aero.at(v + head);
+    EXPECT_EQ(m.aeroUplift(0), expected) << "seated, direction " << direction;
+    sim.initialize();
+    for (long k = 0; k < steps(cfg); ++k) {
+      sim.scheduler().step();
+      ASSERT_EQ(m.aeroUplift(0), expected) << "step " << k << ", direction " << direction;
+    }
+    std::printf("[figure] pantograph uplift, wind from %.0f deg: F_aero = %.4f N (still air at %.2f m/s: %.4f N)\n", direction, expected, v,
+                m.config().aero.at(v));
+  }
+  // Zero wind speed against no wind section at all (neither with aerodynamic loads on the cars:
+  // their drag at ψ = 0 is there without wind).
+  auto contactForces = [&](bool wind) {
+    app::CaseConfig c = app::loadCase(kWind, with({"wind.mean.speed=0.0"}));
+    c.aerodynamics.reset();
+    if (!wind) c.wind.reset();
+    app::Simulation sim(c, 1);
+    sim.initialize();
+    const pantograph::Pantograph& p = *sim.pantographs().at(0);
+    EXPECT_EQ(p.model().hasAirSpeed(), wind);
+    std::vector<double> f;
+    for (long k = 0; k < steps(c); ++k) {
+      sim.scheduler().step();
+      f.push_back(p.model().contactForces()[0]);
+    }
+    return f;
+  };
+  const std::vector<double> calm = contactForces(true), none = contactForces(false);
+  ASSERT_EQ(calm.size(), none.size());
+  for (std::size_t k = 0; k < calm.size(); ++k) ASSERT_EQ(calm[k], none[k]) << "step " << k;
+  EXPECT_GT(none.back(), 50.0);  // in contact
+}
+
 TEST(PantographOnCar, BaseReactionIsMinusTheBaseForceAndMovesTheCarbodyByNewtonsLaw) {
   Rig rig(app::loadCase(kOnCar, shortSection(0.3)), true);
   const auto& pc = rig.pantograph->model().config();
