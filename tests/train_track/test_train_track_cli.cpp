@@ -114,3 +114,17 @@ TEST(TrainTrackCli, SlidingWindowsFollowTheTrainAndRestartBitwise) {
   EXPECT_NEAR(start(0, 0), 2.225, 1e-9);
   EXPECT_NEAR(start(start.rows() - 1, 0), 2.225 + 2 * 6.5, 1e-9);
 }
+
+// A coefficient table for another ground configuration than the case's (an embankment table on
+// the viaduct): an input error naming the table file (line 1, its '# ground:' metadata) and the
+// key, exit 1, nothing written.
+TEST(TrainTrackCli, AViaductCaseWithAnEmbankmentTableIsAnInputError) {
+  const fs::path dir = scratch("aero_wrong_ground");
+  const auto r = runHstsim("run cases/two_cars_viaduct_crosswind.yaml --set aerodynamics.tables.head=../../../cases/library/aero/head_embankment.csv -q -o '" +
+                           dir.string() + "'");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("head_embankment.csv:1:1: aerodynamics.tables.head: the table is for ground 'embankment', the case's aerodynamics.ground is 'viaduct'"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+}
