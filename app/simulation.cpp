@@ -118,7 +118,9 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get());
     std::vector<pantograph::Pantograph*> pans;
     // The working height: where the pantograph runs on average over the evaluation window,
-    // pressing with its static force (the wire's uplift under it included).
+    // pressing with its static force (the wire's uplift under it included). The force is the
+    // still-air one (F_aero at the running speed) even in a case with wind: the pantograph is
+    // adjusted for its running speed, not for the day's wind.
     const auto window = evaluationWindow(config_);
     for (auto pc : config_.pantographs) {
       if (pc.static_force_at_working_height) {
@@ -133,6 +135,9 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     }
     contact_ = std::make_unique<coupling::PantographCatenaryContact>("pantograph_contact", config_.couplings.pantograph_contact,
                                                                      *catenary_, pans);
+    // The pantographs' aerodynamic uplift from the apparent wind (head-wind component) when the
+    // case has wind; the wires' ground reference for the strips' height.
+    if (wind_) contact_->sampleWind(*wind_, config_.catenary->wind.rail_height);
     // Pantographs start pressed against the wire's static equilibrium, in force balance.
     contact_->seatPantographs(config_.simulation.start_time);
     // Gauss–Seidel order: the small pantographs first, then the catenary, both with the
@@ -165,28 +170,14 @@ Simulation::Simulation(const CaseConfig& config, int threads)
   }
   if (config_.aerodynamics && (vehicle_ || multibody_train_)) {
     // Quasi-steady aerodynamic loads on the carbodies (coupling/aero_car), exchanged before the
-    // cars advance; each car's table by its position in the formation.
-    const coupling::AerodynamicsConfig& ac = *config_.aerodynamics;
-    auto table = [&](const std::string& file, const char* position) -> const coupling::AeroCoefficientTable* {
-      for (const auto& t : aero_tables_)
-        if (t->file() == file) return t.get();
-      aero_tables_.push_back(std::make_unique<coupling::AeroCoefficientTable>(coupling::AeroCoefficientTable::read(file)));
-      const coupling::AeroCoefficientTable& t = *aero_tables_.back();
-      if (t.ground() != ac.ground)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for ground '" + t.ground() + "', the case's aerodynamics.ground is '" + ac.ground +
-                         "' (each ground configuration has its own table)");
-      if (t.position() != position)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for the " + t.position() + " car (its '# position:' line)");
-      return &t;
-    };
+    // cars advance (on rigid track, or on the rails of the track assembly, which added the cars'
+    // component); each car's table by its position in the formation.
     std::vector<vehicle::Car*> cars;
-    std::vector<const coupling::AeroCoefficientTable*> tables;
     std::vector<double> lengths;
     const Component* cars_component = vehicle_ ? static_cast<const Component*>(vehicle_.get()) : multibody_train_.get();
     const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();
     for (std::size_t i = 0; i < n; ++i) {
       cars.push_back(vehicle_ ? &vehicle_->car(i) : &multibody_train_->car(i));
-      tables.push_back(i == 0 ? table(ac.tables.head, "head") : i + 1 == n ? table(ac.tables.tail, "tail") : table(ac.tables.middle, "middle"));
       double length = 0;
       if (config_.vehicle) length = config_.vehicle->car.carbody_length;
       else
@@ -194,8 +185,8 @@ Simulation::Simulation(const CaseConfig& config, int threads)
           if (ct.name == config_.multibody_train->formation[i]) length = ct.carbody_length;
       lengths.push_back(length);
     }
-    aero_loads_ = std::make_unique<coupling::AerodynamicLoadsOnCars>("aerodynamics", ac, *wind_, *cars_component, cars, tables, lengths,
-                                                                    config_.simulation.start_time);
+    aero_loads_ = coupling::makeAerodynamicLoadsOnCars(*config_.aerodynamics, *wind_, *cars_component, cars, lengths, config_.simulation.start_time,
+                                                       aero_tables_);
     scheduler_.add(*aero_loads_);
   }
   if (config_.longitudinal_train) {

@@ -162,6 +162,109 @@ TEST(PantographOnCar, OnACarStandingStillTheRunIsBitwiseTheFixedBaseRun) {
   EXPECT_EQ(l[4], -8.75 * F);  // −P_x f_z with P_x = −8.75 m, f_z = −F
 }
 
+namespace {
+const std::string kWind = kSrc + "/tests/pantograph_car/cases/two_cars_pantograph_wind.yaml";
+}  // namespace
+
+// Two couplings on one carbody (the car's attached load as named slots): the rear car carries the
+// pantograph's base reaction (slot "pantograph_base") and the aerodynamic load (slot
+// "aerodynamics"). At every step the load the car's equations add is the sum of the two slots
+// bitwise (slot order, one addition per component), the pantograph's slot is exactly its own
+// base reaction (−F_b ẑ and its moment, as without wind), and the aerodynamic slot is the
+// coupling's load about R moved to the CoG — both couplings' loads reach the carbody unchanged by
+// the other.
+TEST(PantographOnCar, AerodynamicLoadAndPantographBaseReactionAddOnTheCarbody) {
+  const app::CaseConfig cfg = app::loadCase(kWind, {});
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  const vehicle::Car& car = sim.multibodyTrain()->car(1);
+  ASSERT_EQ(car.attachedSlotCount(), 2u);
+  int pan = -1, aero = -1;
+  for (int s = 0; s < 2; ++s) (car.attachedSlotName(s) == "pantograph_base" ? pan : aero) = s;
+  ASSERT_GE(pan, 0);
+  ASSERT_EQ(car.attachedSlotName(aero), "aerodynamics");
+  const int cb = car.model().description().carbody;
+  const auto cbi = static_cast<std::size_t>(cb);
+  const double Px = 8.75 - car.model().description().bodies[cbi].x0, Py = 0.1;
+  double side = 0;
+  for (long k = 0; k < steps(cfg); ++k) {
+    sim.scheduler().step();
+    const auto& sum = car.attachedLoads();
+    const auto& a = car.attachedLoad(pan);
+    const auto& b = car.attachedLoad(aero);
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      for (std::size_t c = 0; c < 6; ++c) ASSERT_EQ(sum[i][c], a[i][c] + b[i][c]) << "body " << i << " component " << c << " step " << k;
+    const double F = sim.pantographBase()->baseForce(0);
+    EXPECT_EQ(a[cbi][2], -F);
+    EXPECT_EQ(a[cbi][3], Py * -F);
+    EXPECT_EQ(a[cbi][4], -Px * -F);
+    EXPECT_EQ(a[cbi][0], 0.0);
+    EXPECT_EQ(a[cbi][1], 0.0);
+    // The aerodynamic side force (wind from the left: towards −y) is on the carbody, in its slot only.
+    EXPECT_EQ(b[cbi][0] == 0.0 && b[cbi][1] == 0.0, k == 0) << "the ramp starts from zero at the first exchange";
+    side = b[cbi][1];
+  }
+  const double Fy = sim.aerodynamicLoads()->load(1).at_reference[1];
+  std::printf("[figure] rear car at the end: aerodynamic side force %.1f N (about R), in the carbody's slot %.1f N; base force %.1f N\n", Fy,
+              side, sim.pantographBase()->baseForce(0));
+  EXPECT_LT(Fy, -1e3);
+  // The carbody's axes are rotated by its small roll and yaw (≈ 1e-3 rad): the side force there is
+  // the track-axes one to 1 %.
+  EXPECT_NEAR(side, Fy, 0.01 * std::abs(Fy));
+}
+
+// The pantograph's aerodynamic uplift from the apparent wind (coupling/pantograph_catenary): with a
+// uniform head wind of U = 20 m/s (wind.mean.direction 0) the uplift on the strip is F_aero(v + U)
+// exactly — the same polynomial at the air speed the coupling forms, v − (−U) — at the seating and
+// at every exchange; a crosswind (direction 90°) leaves it F_aero(v) exactly (its along-track
+// component U cos 90° ≈ 1.2e-15 m/s is below half an ulp of v); and a case whose wind has zero
+// speed gives the no-wind run's contact force bitwise at every step (the same F_aero(v), the
+// wires' drag adding exact zeros).
+TEST(PantographOnCar, AerodynamicUpliftUsesTheApparentHeadWind) {
+  const std::vector<std::string> still = {"simulation.duration=0.05", "aerodynamics.ramp=0.0"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> o = still;
+    o.insert(o.end(), extra.begin(), extra.end());
+    return o;
+  };
+  for (const auto& [direction, head] : {std::pair{0.0, 20.0}, std::pair{90.0, 0.0}}) {
+    const app::CaseConfig cfg = app::loadCase(kWind, with({"wind.mean.direction=" + std::to_string(direction)}));
+    app::Simulation sim(cfg, 1);
+    const pantograph::PantographModel& m = sim.pantographs().at(0)->model();
+    const double v = m.config().speed;
+    const double expected = m.config().aero.at(v + head);
+    EXPECT_EQ(m.aeroUplift(0), expected) << "seated, direction " << direction;
+    sim.initialize();
+    for (long k = 0; k < steps(cfg); ++k) {
+      sim.scheduler().step();
+      ASSERT_EQ(m.aeroUplift(0), expected) << "step " << k << ", direction " << direction;
+    }
+    std::printf("[figure] pantograph uplift, wind from %.0f deg: F_aero = %.4f N (still air at %.2f m/s: %.4f N)\n", direction, expected, v,
+                m.config().aero.at(v));
+  }
+  // Zero wind speed against no wind section at all (neither with aerodynamic loads on the cars:
+  // their drag at ψ = 0 is there without wind).
+  auto contactForces = [&](bool wind) {
+    app::CaseConfig c = app::loadCase(kWind, with({"wind.mean.speed=0.0"}));
+    c.aerodynamics.reset();
+    if (!wind) c.wind.reset();
+    app::Simulation sim(c, 1);
+    sim.initialize();
+    const pantograph::Pantograph& p = *sim.pantographs().at(0);
+    EXPECT_EQ(p.model().hasAirSpeed(), wind);
+    std::vector<double> f;
+    for (long k = 0; k < steps(c); ++k) {
+      sim.scheduler().step();
+      f.push_back(p.model().contactForces()[0]);
+    }
+    return f;
+  };
+  const std::vector<double> calm = contactForces(true), none = contactForces(false);
+  ASSERT_EQ(calm.size(), none.size());
+  for (std::size_t k = 0; k < calm.size(); ++k) ASSERT_EQ(calm[k], none[k]) << "step " << k;
+  EXPECT_GT(none.back(), 50.0);  // in contact
+}
+
 TEST(PantographOnCar, BaseReactionIsMinusTheBaseForceAndMovesTheCarbodyByNewtonsLaw) {
   Rig rig(app::loadCase(kOnCar, shortSection(0.3)), true);
   const auto& pc = rig.pantograph->model().config();
@@ -344,7 +447,7 @@ TEST(PantographOnCar, OnAFlexibleCarbodyTheBaseFollowsTheModalPointAndLoadsTheMo
   for (double m : modal) EXPECT_EQ(m, 0.0);
   std::vector<double> expected(static_cast<std::size_t>(nm));
   for (int k = 0; k < nm; ++k) expected[static_cast<std::size_t>(k)] = fx.displacement[static_cast<std::size_t>(j * nm + k)][2] * -F;
-  const std::span<double> att = car.attachedModalLoad();
+  const std::vector<double>& att = car.attachedModalLoads();
   for (int k = 0; k < nm; ++k) EXPECT_EQ(att[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)]) << "mode " << k;
 }
 
