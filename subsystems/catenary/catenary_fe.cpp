@@ -145,12 +145,27 @@ void CatenaryFe::buildMesh() {
     const double r = (xn - span_start_[s]) / (span_start_[s + 1] - span_start_[s]);
     return (1 - r) * at_support[s] + r * at_support[s + 1];
   };
+  // A rise of the contact wire at some support (an overlap's leaving wire): its reference height
+  // is linear between supports and continues with the end span's slope to the anchor (the
+  // wire heads for its anchor up the mast); the messenger keeps its system height above it.
+  has_rise_ = std::any_of(c.support_rise.begin(), c.support_rise.end(), [](double r) { return r != 0.0; });
+  std::vector<double> zc(nsup, c.contact_wire_height);
+  if (has_rise_)
+    for (std::size_t j = 0; j < nsup; ++j) zc[j] = c.contact_wire_height + c.support_rise[j];
+  auto riseProfile = [&](double xn) {
+    if (xn < span_start_.front()) return zc.front() - (zc[1] - zc[0]) / (span_start_[1] - span_start_[0]) * (span_start_.front() - xn);
+    if (xn > span_start_.back())
+      return zc.back() + (zc[nsup - 1] - zc[nsup - 2]) / (span_start_[nsup - 1] - span_start_[nsup - 2]) * (xn - span_start_.back());
+    return interpolate(zc, xn);
+  };
   node_y0_.resize(nn);
+  node_zc0_.resize(nn);
   node_zm0_.resize(nn);
   node_ym0_.resize(nn);
   for (std::size_t n = 0; n < nn; ++n) {
     node_y0_[n] = interpolate(support_y_, node_x_[n]);
-    node_zm0_[n] = c.contact_wire_height + interpolate(hs, node_x_[n]);
+    node_zc0_[n] = has_rise_ ? riseProfile(node_x_[n]) : c.contact_wire_height;
+    node_zm0_[n] = node_zc0_[n] + interpolate(hs, node_x_[n]);
     node_ym0_[n] = interpolate(yms, node_x_[n]);
   }
 
@@ -204,8 +219,8 @@ void CatenaryFe::buildMesh() {
       }
       const SpanConfig& sp = spans_[static_cast<std::size_t>(k.dropper_span)];
       const double presag = sp.presag.empty() ? 0.0 : sp.presag[k.dropper_index];
-      d.design_height = c.contact_wire_height - presag;
-      d.h_ref = node_zm0_[n] - c.contact_wire_height;
+      d.design_height = node_zc0_[n] - presag;
+      d.h_ref = node_zm0_[n] - node_zc0_[n];
       droppers_.push_back(d);
     }
     if (k.support >= 0) {
@@ -287,6 +302,25 @@ void CatenaryFe::assemble() {
     const double half_dropper = 0.5 * c.droppers.mass_per_length * d.h_ref;
     lump(d.on_stitch ? kStitchWire : kMessenger, d.node, c.droppers.clamp_mass_messenger + half_dropper);
     lump(kContactWire, d.node, c.droppers.clamp_mass_contact + half_dropper);
+  }
+
+  // With a rise the reference wires are kinked: a wire under tension T pulls each kink node by
+  // T·(slope_right − slope_left) vertically, a dead load the droppers, steady arms, messenger
+  // supports and anchors carry (the linear model's geometric stiffness acts on displacements
+  // only, so this force of the reference shape is added here). Without a rise there are no
+  // contact-wire kinks and the messenger's (varying system heights) are left out as before.
+  if (has_rise_) {
+    for (int w = 0; w < 2; ++w) {
+      const double T = w == kContactWire ? c.contact_wire.tension : c.messenger.tension;
+      const std::vector<double>& z0 = w == kContactWire ? node_zc0_ : node_zm0_;
+      for (std::size_t n = 1; n + 1 < nn; ++n) {
+        const Index i = dof(w, n, kUz);
+        if (i < 0) continue;
+        const double sl = (z0[n] - z0[n - 1]) / (node_x_[n] - node_x_[n - 1]);
+        const double sr = (z0[n + 1] - z0[n]) / (node_x_[n + 1] - node_x_[n]);
+        f_gravity_(i) += T * (sr - sl);
+      }
+    }
   }
 
   // Supports: steady arm (contact wire) and messenger support, springs to the pole base.
@@ -529,7 +563,7 @@ bool CatenaryFe::dropperSlack(std::size_t i, VectorCRef q) const {
 
 Eigen::Vector3d CatenaryFe::nodeReferencePosition(int wire, std::size_t node) const {
   const CatenaryConfig& c = config_;
-  if (wire == kContactWire) return {node_x_[node], node_y0_[node], c.contact_wire_height};
+  if (wire == kContactWire) return {node_x_[node], node_y0_[node], node_zc0_[node]};
   // Messenger and stitch wire (straight at the messenger's height and lateral position).
   return {node_x_[node], node_ym0_[node], node_zm0_[node]};
 }
@@ -586,7 +620,8 @@ Eigen::Vector3d CatenaryFe::contactWirePosition(double x, VectorCRef q) const {
   const Eigen::Vector3d u = contactWireVelocity(x, q);  // same interpolation of a DOF vector
   const double y0 = (1 - p.xi) * node_y0_[p.element] + p.xi * node_y0_[p.element + 1];
   const double xr = (1 - p.xi) * node_x_[p.element] + p.xi * node_x_[p.element + 1];
-  return {xr + u.x(), y0 + u.y(), config_.contact_wire_height + u.z()};
+  const double z0 = has_rise_ ? (1 - p.xi) * node_zc0_[p.element] + p.xi * node_zc0_[p.element + 1] : config_.contact_wire_height;
+  return {xr + u.x(), y0 + u.y(), z0 + u.z()};
 }
 
 // ---------------------------------------------------------------------------------------
@@ -605,7 +640,7 @@ Vector CatenaryFe::staticEquilibrium(const Vector& extra_load) const {
 }
 
 double CatenaryFe::windHeight(int wire, std::size_t node) const {
-  return config_.wind.rail_height + (wire == kContactWire ? config_.contact_wire_height : node_zm0_[node]);
+  return config_.wind.rail_height + (wire == kContactWire ? node_zc0_[node] : node_zm0_[node]);
 }
 
 void CatenaryFe::addFieldDrag(double t, bool mean, Vector& f) const {

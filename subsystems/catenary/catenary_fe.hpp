@@ -121,6 +121,9 @@ class CatenaryFe final : public SecondOrderSystem {
   // the model are ignored.
   void reserveContactLoads(std::size_t n) { loads_.reserve(n); }
   void setContactLoads(std::span<const WireLoad> loads);
+  std::span<const WireLoad> contactLoads() const { return loads_; }
+  // Whether chainage x lies on this model's contact wire (anchors included).
+  bool coversContactWire(double x) const { return x >= xMin() && x <= xMax(); }
 
   // --- Droppers --------------------------------------------------------------------------
   std::size_t dropperCount() const { return droppers_.size(); }
@@ -145,6 +148,7 @@ class CatenaryFe final : public SecondOrderSystem {
   std::size_t supportCount() const { return span_start_.size(); }  // = pole count
   const std::vector<double>& supportChainages() const { return span_start_; }
   bool supportHasSteadyArm(std::size_t j) const { return supports_[j].arm; }
+  std::size_t supportNode(std::size_t j) const { return supports_[j].node; }
   // Vertical DOF of the contact wire at support j (registration point; -1 at fixed ends).
   Index steadyArmDof(std::size_t j) const { return supports_[j].cw_uz; }
   Index messengerSupportDof(std::size_t j) const { return supports_[j].mw_uz; }
@@ -219,6 +223,7 @@ class CatenaryFe final : public SecondOrderSystem {
   std::vector<SpanConfig> spans_;
   std::vector<double> span_start_;          // support chainages, one per pole
   std::vector<double> node_x_, node_y0_;    // chainage, contact-wire lateral reference
+  std::vector<double> node_zc0_;            // contact-wire reference height (contact_wire_height + rise)
   std::vector<double> node_zm0_, node_ym0_; // messenger reference height and lateral position
   std::vector<double> support_y_;           // contact-wire stagger at each support
   std::vector<Index> dofs_;                 // [wire][node][5]
@@ -233,7 +238,7 @@ class CatenaryFe final : public SecondOrderSystem {
   SparseMatrix M_, C_, K_, pattern_;
   Vector f_gravity_, f_dead_, q_shape_;
   Vector wind_unit_[2][2];  // [wire][0 lateral, 1 vertical]: consistent load of 1 N/m
-  bool has_wind_ = false, has_pole_motion_ = false;
+  bool has_wind_ = false, has_pole_motion_ = false, has_rise_ = false;
   const wind::WindField* wind_ = nullptr;
   SparseMatrix C_aero_;
   std::vector<WireLoad> loads_;

@@ -77,7 +77,7 @@ void CatenaryFe::shapeFinding() {
 
   // 1. Contact wire at its design heights.
   std::vector<std::pair<Index, double>> pre;
-  for (const Dropper& d : droppers_) pre.emplace_back(d.cw_uz, d.design_height - c.contact_wire_height);
+  for (const Dropper& d : droppers_) pre.emplace_back(d.cw_uz, d.design_height - node_zc0_[d.node]);
   for (const Support& s : supports_)
     if (s.arm) pre.emplace_back(s.cw_uz, 0.0);
   Vector r1;
