@@ -435,8 +435,8 @@ struct CaseConfig {
     checkPantographsOnCars(v);
     checkAerodynamics(v);
     if (catenary) {
-      double first = catenary->start, last = first;
-      for (const auto& sp : catenary->effectiveSpans()) last += sp.length;
+      // The first to the last support of the line (of all its tension sections).
+      const auto [first, last] = catenary->supportRange();
       bool inside = true;
       for (const auto& p : pantographs) {
         // x0 is the chainage at t = 0; the run covers [start_time, start_time + duration].
@@ -477,7 +477,9 @@ struct CaseConfig {
     if (output.fields) {
       // The meshes this case can draw (the components that are field sources).
       std::vector<std::string> have;
-      if (catenary) have.push_back("catenary");
+      if (catenary && catenary->sections.empty()) have.push_back("catenary");
+      if (catenary)  // one mesh per tension section, named as its component
+        for (std::size_t k = 0; k < catenary->sections.size(); ++k) have.push_back("catenary_" + std::to_string(k + 1));
       if (bridge && !track) have.push_back("deck");
       if (vehicle || multibody_train) {
         auto drawn = [](const vehicle::CarTypeConfig& c) { return c.carbody_length > 0 && c.carbody_width > 0 && c.carbody_height > c.floor_height; };

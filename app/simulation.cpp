@@ -111,7 +111,19 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     scheduler_.add(*axle_loads_);
   }
   if (config_.catenary) {
-    catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get());
+    std::vector<catenary::Catenary*> sections;
+    if (config_.catenary->sections.empty()) {
+      catenaries_.push_back(std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get()));
+    } else {
+      // A chain of tension sections: each its own FE model and component; they meet only
+      // through the pantographs' strips in the overlaps.
+      const auto configs = catenary::sectionConfigs(*config_.catenary);
+      for (std::size_t k = 0; k < configs.size(); ++k) {
+        catenaries_.push_back(std::make_unique<catenary::Catenary>("catenary_" + std::to_string(k + 1), configs[k], wind_.get()));
+        catenaries_.back()->recordContactForce(true);
+      }
+    }
+    for (auto& c : catenaries_) sections.push_back(c.get());
     std::vector<pantograph::Pantograph*> pans;
     // The working height: where the pantograph runs on average over the evaluation window,
     // pressing with its static force (the wire's uplift under it included).
@@ -121,20 +133,20 @@ Simulation::Simulation(const CaseConfig& config, int threads)
         const pantograph::PantographModel probe(pc);
         double force = pc.static_uplift;
         for (std::size_t i = 0; i < probe.stripCount(); ++i) force += probe.aeroUplift(i);
-        const double working_height = coupling::meanWorkingHeight(*catenary_, window[0], window[1], force);
+        const double working_height = coupling::meanWorkingHeight(sections, window[0], window[1], force);
         pc.reference_height = coupling::workingReferenceHeight(pc, working_height, config_.couplings.pantograph_contact.stiffness);
       }
       pantographs_.push_back(std::make_unique<pantograph::Pantograph>(pc));
       pans.push_back(pantographs_.back().get());
     }
     contact_ = std::make_unique<coupling::PantographCatenaryContact>("pantograph_contact", config_.couplings.pantograph_contact,
-                                                                     *catenary_, pans);
+                                                                     sections, pans);
     // Pantographs start pressed against the wire's static equilibrium, in force balance.
     contact_->seatPantographs(config_.simulation.start_time);
     // Gauss–Seidel order: the small pantographs first, then the catenary, both with the
     // contact forces exchanged at the start of the step.
     for (auto& p : pantographs_) scheduler_.add(*p);
-    scheduler_.add(*catenary_);
+    for (auto& c : catenaries_) scheduler_.add(*c);
     // Pantographs on car roofs: the carbody's motion at the mount to the base, the base reaction
     // back to the carbody (coupling/pantograph_car), exchanged before the cars advance.
     if (std::any_of(config_.pantographs.begin(), config_.pantographs.end(), [](const auto& p) { return p.car >= 0; })) {

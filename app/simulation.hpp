@@ -39,7 +39,9 @@ class Simulation {
   const CaseConfig& config() const { return config_; }
   // Present when the case has them (nullptr otherwise).
   const bridge::Viaduct* bridge() const { return bridge_.get(); }
-  const catenary::Catenary* catenary() const { return catenary_.get(); }
+  // The catenary (the first tension section of a sectioned line).
+  const catenary::Catenary* catenary() const { return catenaries_.empty() ? nullptr : catenaries_.front().get(); }
+  std::size_t tensionSectionCount() const { return catenaries_.size(); }
   const std::vector<std::unique_ptr<pantograph::Pantograph>>& pantographs() const { return pantographs_; }
   const coupling::fsi::FluidStructureCoupling* fsiCoupling() const { return fsi_.get(); }
   const vehicle::Vehicle* vehicle() const { return vehicle_.get(); }
@@ -84,7 +86,8 @@ class Simulation {
   std::unique_ptr<coupling::TrackAssembly> track_;
   std::vector<std::unique_ptr<pantograph::Pantograph>> pantographs_;
   std::unique_ptr<wind::WindField> wind_;  // the case's wind, built once (before every subsystem that samples it)
-  std::unique_ptr<catenary::Catenary> catenary_;
+  // One component, "catenary", or one per tension section, "catenary_1", "catenary_2", ...
+  std::vector<std::unique_ptr<catenary::Catenary>> catenaries_;
   std::unique_ptr<coupling::PantographCatenaryContact> contact_;
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs
   std::unique_ptr<train::LongitudinalTrain> longitudinal_train_;

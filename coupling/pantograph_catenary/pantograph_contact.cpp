@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "hstsim/core/error.hpp"
 
 namespace hstsim::coupling {
 
@@ -49,14 +54,30 @@ double workingReferenceHeight(const pantograph::PantographConfig& config, double
 }
 
 double meanWorkingHeight(catenary::Catenary& catenary, double x0, double x1, double force, double spacing) {
-  catenary::CatenaryFe& fe = catenary.model();
-  const Index n = fe.dofCount();
-  const Vector zero = Vector::Zero(n);
-  Vector base = Vector::Zero(n), loaded = Vector::Zero(n);
+  return meanWorkingHeight(std::vector<catenary::Catenary*>{&catenary}, x0, x1, force, spacing);
+}
+
+double meanWorkingHeight(const std::vector<catenary::Catenary*>& sections, double x0, double x1, double force, double spacing) {
   const int samples = std::max(1, static_cast<int>(std::ceil((x1 - x0) / spacing))) + (x1 > x0 ? 1 : 0);
   double sum = 0.0;
   for (int k = 0; k < samples; ++k) {
     const double x = samples > 1 ? x0 + (x1 - x0) * k / (samples - 1) : x0;
+    catenary::Catenary* cat = sections.front();
+    if (sections.size() > 1) {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (catenary::Catenary* c : sections) {
+        if (!c->model().coversContactWire(x)) continue;
+        const double z = c->model().contactWirePosition(x, c->staticState()).z();
+        if (z < lowest) {
+          lowest = z;
+          cat = c;
+        }
+      }
+    }
+    catenary::CatenaryFe& fe = cat->model();
+    const Index n = fe.dofCount();
+    const Vector zero = Vector::Zero(n);
+    Vector base = Vector::Zero(n), loaded = Vector::Zero(n);
     // The nodal load of the point force: the applied load with and without it.
     catenary::WireLoad l;
     l.x_ref = x;
@@ -76,57 +97,97 @@ double meanWorkingHeight(catenary::Catenary& catenary, double x0, double x1, dou
 PantographCatenaryContact::PantographCatenaryContact(std::string name, const PantographContactConfig& config,
                                                      catenary::Catenary& catenary,
                                                      std::vector<pantograph::Pantograph*> pantographs)
-    : Coupling(std::move(name), config.interval), config_(config), catenary_(catenary), pantographs_(std::move(pantographs)) {
+    : PantographCatenaryContact(std::move(name), config, std::vector<catenary::Catenary*>{&catenary}, std::move(pantographs)) {}
+
+PantographCatenaryContact::PantographCatenaryContact(std::string name, const PantographContactConfig& config,
+                                                     std::vector<catenary::Catenary*> sections,
+                                                     std::vector<pantograph::Pantograph*> pantographs)
+    : Coupling(std::move(name), config.interval), config_(config), catenaries_(std::move(sections)), pantographs_(std::move(pantographs)) {
   if (!(config_.stiffness > 0.0)) throw std::invalid_argument("pantograph contact: stiffness must be > 0");
+  if (catenaries_.empty()) throw std::invalid_argument("pantograph contact: needs a catenary");
   std::size_t strips = 0;
   for (const auto* p : pantographs_) {
     forces_.emplace_back(p->model().stripCount(), 0.0);
     lateral_.emplace_back(p->model().stripCount(), 0.0);
     strips += p->model().stripCount();
   }
-  loads_.resize(strips);
-  catenary_.model().reserveContactLoads(strips);
+  loads_.assign(catenaries_.size(), std::vector<catenary::WireLoad>(strips));
+  penetration_.assign(catenaries_.size(), 0.0);
+  wire_y_.assign(catenaries_.size(), 0.0);
+  for (catenary::Catenary* c : catenaries_) c->model().reserveContactLoads(strips);
 }
 
 std::vector<const Component*> PantographCatenaryContact::targets() const {
   std::vector<const Component*> t(pantographs_.begin(), pantographs_.end());
-  t.push_back(&catenary_);
+  for (const catenary::Catenary* c : catenaries_) t.push_back(c);
   return t;
-}
-
-double PantographCatenaryContact::penetration(std::size_t p, std::size_t i, double t, double& lateral) const {
-  const pantograph::Pantograph& pan = *pantographs_[p];
-  const double x = pan.model().stripPosition(i, t);
-  const Eigen::Vector3d wire = catenary_.model().contactWirePosition(x, catenary_.displacement());
-  // The wire's lateral position (stagger, wind) must stay on the strip: a dewirement is a
-  // failure of the run, reported with the pantograph, the time and the offset.
-  // The strips' centre is at the base's lateral position: 0 for a fixed base on the track
-  // centre line (then this is wire.y() bitwise), the mount's y plus the carbody's lateral motion
-  // at the strip for a pantograph on a car (coupling/pantograph_car).
-  lateral = wire.y() - pan.model().baseLateral();
-  pan.model().checkLateralContact(lateral, t, i);
-  return pan.model().stripHeight(i, pan.displacement()) - wire.z();
 }
 
 void PantographCatenaryContact::exchange(double t) {
   std::size_t k = 0;
+  const std::size_t nc = catenaries_.size();
   for (std::size_t p = 0; p < pantographs_.size(); ++p) {
     pantograph::Pantograph& pan = *pantographs_[p];
+    const double strip_speed = pan.model().config().speed;
+    // Friction on the wire points along the strip's travel relative to the wire (the wire's
+    // own axial velocity is negligible against the running speed).
+    const double dir = strip_speed >= 0.0 ? 1.0 : -1.0;
     for (std::size_t i = 0; i < forces_[p].size(); ++i, ++k) {
-      const double f = config_.stiffness * std::max(0.0, penetration(p, i, t, lateral_[p][i]));
-      forces_[p][i] = f;
-      // Friction on the wire points along the strip's travel relative to the wire (the wire's
-      // own axial velocity is negligible against the running speed).
-      const double dir = pan.model().config().speed >= 0.0 ? 1.0 : -1.0;
-      loads_[k].x_ref = pan.model().stripPosition(i, t);
-      loads_[k].t_ref = t;
-      loads_[k].speed = pan.model().config().speed;
-      loads_[k].force = Eigen::Vector3d(dir * config_.friction * f, 0.0, f);
+      const double x = pan.model().stripPosition(i, t);
+      const double z_strip = pan.model().stripHeight(i, pan.displacement());
+      // Penetration into every contact wire under the strip (a single section: the one wire,
+      // its element clamped at the ends as ever); the lowest wire leads.
+      std::size_t lead = nc;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const catenary::Catenary& cat = *catenaries_[c];
+        if (nc > 1 && !cat.model().coversContactWire(x)) {
+          penetration_[c] = -std::numeric_limits<double>::infinity();
+          continue;
+        }
+        const Eigen::Vector3d wire = cat.model().contactWirePosition(x, cat.displacement());
+        penetration_[c] = z_strip - wire.z();
+        wire_y_[c] = wire.y();
+        if (lead == nc || penetration_[c] > penetration_[lead]) lead = c;
+      }
+      if (lead == nc) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "strip %zu of pantograph %zu at x = %.3f m is under no tension section's contact wire", i, p, x);
+        throw SolverError(name(), t, 0, buf);
+      }
+      // The wire's lateral position (stagger, wind) must stay on the strip: a dewirement is a
+      // failure of the run, reported with the pantograph, the time and the offset. Checked for
+      // the leading wire and every other wire in contact. The strips' centre is at the base's
+      // lateral position: 0 for a fixed base on the track centre line (then this is wire.y()
+      // bitwise), the mount's y plus the carbody's lateral motion at the strip for a
+      // pantograph on a car (coupling/pantograph_car).
+      lateral_[p][i] = wire_y_[lead] - pan.model().baseLateral();
+      pan.model().checkLateralContact(lateral_[p][i], t, i);
+      double total = 0.0;
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double f = penetration_[c] > 0.0 ? config_.stiffness * penetration_[c] : 0.0;
+        if (c != lead && f > 0.0) pan.model().checkLateralContact(wire_y_[c] - pan.model().baseLateral(), t, i);
+        total += f;
+        catenary::WireLoad& l = loads_[c][k];
+        l.x_ref = x;
+        l.t_ref = t;
+        l.speed = strip_speed;
+        l.force = Eigen::Vector3d(dir * config_.friction * f, 0.0, f);
+      }
+      forces_[p][i] = total;
     }
     pan.setContactForces(forces_[p]);
     pan.setContactLateral(lateral_[p]);
   }
-  catenary_.setContactLoads(loads_);
+  for (std::size_t c = 0; c < nc; ++c) catenaries_[c]->setContactLoads(loads_[c]);
+}
+
+double PantographCatenaryContact::lowestStaticWire(double x) const {
+  if (catenaries_.size() == 1) return catenaries_.front()->model().contactWirePosition(x, catenaries_.front()->staticState()).z();
+  double z = std::numeric_limits<double>::infinity();
+  for (const catenary::Catenary* c : catenaries_)
+    if (c->model().coversContactWire(x)) z = std::min(z, c->model().contactWirePosition(x, c->staticState()).z());
+  if (!std::isfinite(z)) throw InputError("pantographs: a strip at x = " + std::to_string(x) + " m is under no tension section's contact wire");
+  return z;
 }
 
 void PantographCatenaryContact::seatPantographs(double t0) {
@@ -134,9 +195,7 @@ void PantographCatenaryContact::seatPantographs(double t0) {
     pantograph::Pantograph& pan = *pantographs_[p];
     const auto& model = pan.model();
     pantograph::StaticEquilibrium eq;
-    const Vector& q_cat = catenary_.staticState();
-    seatedStrips(model, [&](std::size_t i) { return catenary_.model().contactWirePosition(model.stripPosition(i, t0), q_cat).z(); },
-                 config_.stiffness, eq);
+    seatedStrips(model, [&](std::size_t i) { return lowestStaticWire(model.stripPosition(i, t0)); }, config_.stiffness, eq);
     pan.setInitialState(eq.q, Vector::Zero(model.dofCount()));
     for (double& f : eq.contact_forces) f = std::max(0.0, f);
     forces_[p] = eq.contact_forces;

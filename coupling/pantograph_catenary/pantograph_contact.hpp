@@ -41,10 +41,18 @@ double workingReferenceHeight(const pantograph::PantographConfig& config, double
 // point), sampled every `spacing` m — where the pantograph runs on average, the wire's own
 // static uplift under the contact force included (it is ~F × elasticity, tens of mm).
 double meanWorkingHeight(catenary::Catenary& catenary, double x0, double x1, double force, double spacing = 5.0);
+// The same on a line of tension sections: at each sample the force on the section whose contact
+// wire hangs lowest there in its static equilibrium (the one the strip meets first).
+double meanWorkingHeight(const std::vector<catenary::Catenary*>& sections, double x0, double x1, double force, double spacing = 5.0);
 
 class PantographCatenaryContact final : public Coupling {
  public:
   PantographCatenaryContact(std::string name, const PantographContactConfig& config, catenary::Catenary& catenary,
+                            std::vector<pantograph::Pantograph*> pantographs);
+  // A line of tension sections (each its own component): every strip touches every contact
+  // wire under it, each through its own penalty contact; the strip feels the sum. Where the
+  // sections overlap two wires can carry force at once.
+  PantographCatenaryContact(std::string name, const PantographContactConfig& config, std::vector<catenary::Catenary*> sections,
                             std::vector<pantograph::Pantograph*> pantographs);
 
   void exchange(double t) override;
@@ -55,19 +63,24 @@ class PantographCatenaryContact final : public Coupling {
   // contact forces set. Call before the scheduler's initialize().
   void seatPantographs(double t0);
 
-  // Contact force per strip of pantograph p from the latest exchange, N.
+  // Contact force per strip of pantograph p from the latest exchange (all wires), N.
   const std::vector<double>& contactForces(std::size_t p) const { return forces_[p]; }
+  // The part of it on section c's contact wire: the latest exchange's loads on that section,
+  // strip by strip in pantograph order (N, vertical).
+  double sectionForce(std::size_t c, std::size_t strip) const { return loads_[c][strip].force.z(); }
+  std::size_t sectionCount() const { return catenaries_.size(); }
 
  private:
-  // Penetration of strip i of pantograph p at time t (m, > 0 in contact), from the current
-  // states; `lateral` receives the wire's lateral position on the strip.
-  double penetration(std::size_t p, std::size_t i, double t, double& lateral) const;
+  // The static contact-wire height at chainage x the strip meets first: the lowest of the
+  // sections covering x.
+  double lowestStaticWire(double x) const;
 
   PantographContactConfig config_;
-  catenary::Catenary& catenary_;
+  std::vector<catenary::Catenary*> catenaries_;
   std::vector<pantograph::Pantograph*> pantographs_;
   std::vector<std::vector<double>> forces_, lateral_;
-  std::vector<catenary::WireLoad> loads_;
+  std::vector<std::vector<catenary::WireLoad>> loads_;  // [section][strip]
+  std::vector<double> penetration_, wire_y_;            // per section, scratch of one strip
 };
 
 }  // namespace hstsim::coupling

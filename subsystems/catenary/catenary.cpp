@@ -44,6 +44,8 @@ void Catenary::declareOutputs(OutputRecorder& out) {
   series_mid_ = out.declare({p + "midspan_uplift", "m", "Contact-wire uplift at the node nearest each midspan, from the static equilibrium", mids});
   series_dropper_ = out.declare({p + "dropper_force", "N", "Dropper forces (tension positive, static part included; 0 = slack)", droppers});
   series_slack_ = out.declare({p + "dropper_slack_count", "-", "Number of slack droppers", {"count"}});
+  if (record_contact_force_)
+    series_contact_ = out.declare({p + "contact_force", "N", "Vertical force of the pantographs on this section's contact wire (all strips)", {"force"}});
   row_.assign(std::max({arm_supports_.size(), model_.spanCount(), model_.dropperCount(), std::size_t{1}}), 0.0);
 }
 
@@ -66,6 +68,11 @@ void Catenary::recordOutputs(OutputRecorder& out) {
   }
   out.record(series_dropper_, std::span<const double>(row_.data(), model_.dropperCount()));
   out.record(series_slack_, std::span<const double>(&slack, 1));
+  if (record_contact_force_) {
+    double f = 0;
+    for (const WireLoad& l : model_.contactLoads()) f += l.force.z();
+    out.record(series_contact_, std::span<const double>(&f, 1));
+  }
 }
 
 void Catenary::saveState(StateArchive& archive) const {
@@ -84,7 +91,7 @@ namespace hstsim::catenary {
 
 std::vector<FieldMesh> Catenary::fieldMeshes() const {
   FieldMesh m;
-  m.name = "catenary";
+  m.name = name();  // "catenary", or "catenary_k" for tension section k
   m.description = "Contact wire and messenger (polylines through the nodes) and droppers";
   m.cell_type = FieldMesh::CellType::kLine;
   const std::size_t n = model_.nodeCount();

@@ -20,6 +20,10 @@ class Catenary final : public Component, public FieldSource {
  public:
   // `wind`: the case's wind field (outlives the component) or nullptr (CatenaryFe).
   Catenary(std::string name, const CatenaryConfig& config, const wind::WindField* wind = nullptr);
+  // A tension section of a sectioned line: also records `contact_force`, the vertical force the
+  // pantographs press on this section's contact wire (sum over the contact loads, N), so the
+  // force each wire of an overlap carries is in the output.
+  void recordContactForce(bool on) { record_contact_force_ = on; }
 
   CatenaryFe& model() { return model_; }
   const CatenaryFe& model() const { return model_; }
@@ -58,7 +62,8 @@ class Catenary final : public Component, public FieldSource {
   Vector q_static_;
   std::unique_ptr<StructuralIntegrator> integrator_;
   std::vector<std::size_t> arm_supports_;
-  int series_arm_ = -1, series_mid_ = -1, series_dropper_ = -1, series_slack_ = -1;
+  int series_arm_ = -1, series_mid_ = -1, series_dropper_ = -1, series_slack_ = -1, series_contact_ = -1;
+  bool record_contact_force_ = false;
   std::vector<double> row_;
 };
 

@@ -262,6 +262,48 @@ struct PoleMotionConfig {
   }
 };
 
+// The overlap of a tension section with the next one: its last `spans` spans are the next
+// section's first. Over the overlap's supports O_0 … O_n (n = spans) the leaving wire (this
+// section's) is at working height up to the middle and rises linearly from there to `rise`
+// above it at O_n, then on with that slope to its anchor; the entering wire (the next
+// section's) mirrors it (`rise` at O_0, working height from the middle on). So in a 2-span
+// overlap both wires are at working height at the middle support; in a 3-span overlap they
+// cross at the middle of the central span, each rise/3 above working height at its ends.
+// Laterally the leaving wire is at +offset/2 at O_1 … O_n, the entering wire at −offset/2 at
+// O_0 … O_{n−1} (the other supports keep the alternating stagger).
+struct OverlapConfig {
+  int spans = 0;        // -, 0: no overlap (the line's last section)
+  double offset = 0.4;  // m [recall: the wires ±0.2 m about the track centre at the overlap supports]
+  double rise = 0.5;    // m [chosen: within the usual 0.1–0.5 m; the leaving wire well clear of the strip at O_n]
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("spans", spans, {"-", "Number of spans this section shares with the next one (0: none, the last section)"}, s::between(0, 10));
+    v.optional("offset", offset, {"m", "Lateral distance between the two contact wires at the overlap supports (leaving +offset/2, entering -offset/2)"},
+               s::nonNegative());
+    v.optional("rise", rise, {"m", "Height of the leaving wire above the running wire at the overlap's end support (entering wire: at its start support)"},
+               s::nonNegative());
+  }
+};
+
+// One tension section: `span_count` spans of the catenary's typical_span from the support at
+// chainage `start`, its own wires (tension, anchors at anchoring.extension beyond its end
+// supports, shape-found on their own), its overlap with the next section.
+struct TensionSectionConfig {
+  double start = 0.0;  // m
+  int span_count = 1;  // -
+  OverlapConfig overlap;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("start", start, {"m", "Chainage of the section's first support"});
+    v.required("span_count", span_count, {"-", "Number of spans (each the catenary's typical_span), overlaps included"}, s::between(1, 1000));
+    v.section("overlap", overlap, {"", "Overlap with the next section"});
+  }
+};
+
 inline IntegratorSettings defaultCatenaryIntegrator() {
   // Fixed-step ESDIRK3 at 0.5 ms (the contact point then moves 4 cm per step at 300 km/h,
   // a tenth of an element). The dropper slack switches and the contact point passing from
@@ -293,6 +335,11 @@ struct CatenaryConfig {
   std::vector<double> support_staggers;         // m, signed contact-wire lateral position
   std::vector<double> support_system_heights;   // m
   std::vector<double> support_messenger_lateral;  // m
+  // m, per support: the contact wire's height above contact_wire_height (the leaving wire of an
+  // overlap rising to its anchor); empty = none. With a rise the wires' reference geometry
+  // follows it (linear between supports, the end spans' slope continued to the anchors) and
+  // the reference kinks' string forces T·Δslope are part of the dead load.
+  std::vector<double> support_rise;
   WireConfig contact_wire;
   WireConfig messenger{1.07, 16000.0, 131.7, 1.0e7};  // EA [chosen: 120 mm² bronze ≈ 83 GPa]
   int span_count = 10;
@@ -314,6 +361,10 @@ struct CatenaryConfig {
   WindConfig wind;
   PoleMotionConfig pole_motion;
   IntegratorSettings integrator = defaultCatenaryIntegrator();
+  // Non-empty: the line is a chain of tension sections, each its own FE model built from this
+  // configuration (sectionConfigs); span_count, spans and the per-support lists then come from
+  // the sections.
+  std::vector<TensionSectionConfig> sections;
 
   // The spans actually modelled.
   std::vector<SpanConfig> effectiveSpans() const {
@@ -332,6 +383,9 @@ struct CatenaryConfig {
     v.optional("support_staggers", support_staggers, {"m", "Per support: signed contact-wire stagger (empty: +/- stagger alternating)"});
     v.optional("support_system_heights", support_system_heights, {"m", "Per support: system height (empty: system_height)"}, s::positive());
     v.optional("support_messenger_lateral", support_messenger_lateral, {"m", "Per support: messenger lateral position (empty: messenger_lateral)"});
+    v.optional("support_rise", support_rise,
+               {"m", "Per support: contact-wire height above contact_wire_height (an overlap's leaving wire rising to its anchor; empty: none)"});
+    v.check(support_rise.empty() || support_rise.size() == supports, "support_rise", "must list one value per support (spans + 1) or be empty");
     v.check(support_staggers.empty() || support_staggers.size() == supports, "support_staggers", "must list one value per support (spans + 1) or be empty");
     v.check(support_system_heights.empty() || support_system_heights.size() == supports, "support_system_heights",
             "must list one value per support (spans + 1) or be empty");
@@ -359,8 +413,89 @@ struct CatenaryConfig {
     v.section("wind", wind, {"", "Wind loads: per-wire force histories (uniform along the line), and the wires' drag in the case's wind field"});
     v.section("pole_motion", pole_motion, {"", "Prescribed pole-base motion (same at every pole)"});
     v.section("integrator", integrator, {"", "SUNDIALS settings (default: sdirk/esdirk3, 0.5 ms)"});
+    v.list("sections", sections,
+           {"", "Tension sections with overlaps (each spans typical_span; its own wires, tensions and anchors); empty: one section from span_count/spans"});
+    if (!sections.empty()) checkSections(v);
+  }
+
+  // First and last support chainage of the line (all sections).
+  std::pair<double, double> supportRange() const {
+    if (!sections.empty())
+      return {sections.front().start, sections.back().start + sections.back().span_count * typical_span.length};
+    double last = start;
+    for (const SpanConfig& sp : effectiveSpans()) last += sp.length;
+    return {start, last};
+  }
+
+ private:
+  template <class V>
+  void checkSections(V& v) {
+    const double L = typical_span.length;
+    v.check(spans.empty() && support_staggers.empty() && support_system_heights.empty() && support_messenger_lateral.empty() &&
+                support_rise.empty(),
+            "sections", "tension sections take their spans from typical_span and derive the per-support values: spans, support_staggers, "
+                        "support_system_heights, support_messenger_lateral and support_rise must be empty");
+    v.check(std::abs(sections.front().start - start) < 1e-6, "sections", "the first section must start at catenary.start");
+    v.check(sections.back().overlap.spans == 0, "sections", "the last section has no next section to overlap: its overlap.spans must be 0");
+    v.check(anchoring.extension <= L, "sections",
+            "anchoring.extension must not exceed typical_span.length: a section's anchor would lie inside the next section's spans beyond the overlap");
+    for (std::size_t k = 0; k < sections.size(); ++k) {
+      const TensionSectionConfig& s = sections[k];
+      const int before = k > 0 ? sections[k - 1].overlap.spans : 0;
+      const std::string at = "sections[" + std::to_string(k) + "]";
+      v.check(s.span_count >= before + s.overlap.spans && s.span_count > s.overlap.spans && s.span_count > before, "sections",
+              at + ": span_count " + std::to_string(s.span_count) + " is shorter than its overlaps (" + std::to_string(before) +
+                  " span(s) with the previous section + " + std::to_string(s.overlap.spans) + " with the next; they may not overlap each other)");
+      if (k + 1 < sections.size()) {
+        v.check(s.overlap.spans >= 1, "sections", at + ".overlap.spans: consecutive sections must overlap by at least one span");
+        const double expected = s.start + (s.span_count - s.overlap.spans) * L;
+        v.check(std::abs(sections[k + 1].start - expected) < 1e-6, "sections",
+                "sections[" + std::to_string(k + 1) + "].start: its first " + std::to_string(s.overlap.spans) +
+                    " span(s) must coincide in chainage with the last of sections[" + std::to_string(k) + "] (start " + std::to_string(expected) + " m)");
+      }
+    }
   }
 };
+
+// The FE configurations of the tension sections (config.sections non-empty): each the shared
+// configuration with its own start, span_count, stagger and rise per support (OverlapConfig).
+// The stagger alternates by the support's index on the whole line (from catenary.start).
+inline std::vector<CatenaryConfig> sectionConfigs(const CatenaryConfig& c) {
+  std::vector<CatenaryConfig> out;
+  const double L = c.typical_span.length;
+  for (std::size_t k = 0; k < c.sections.size(); ++k) {
+    const TensionSectionConfig& sec = c.sections[k];
+    CatenaryConfig s = c;
+    s.sections.clear();
+    s.start = sec.start;
+    s.span_count = sec.span_count;
+    const std::size_t nsup = static_cast<std::size_t>(sec.span_count) + 1;
+    const long first = std::lround((sec.start - c.start) / L);
+    std::vector<double> y(nsup), rise(nsup, 0.0);
+    for (std::size_t j = 0; j < nsup; ++j) y[j] = ((first + static_cast<long>(j)) % 2 == 0 ? 1.0 : -1.0) * c.stagger;
+    if (k > 0) {  // entering wire of the previous overlap
+      const OverlapConfig& o = c.sections[k - 1].overlap;
+      const double mid = 0.5 * o.spans;
+      for (int j = 0; j <= o.spans; ++j) {
+        rise[static_cast<std::size_t>(j)] = o.rise * std::max(0.0, (mid - j) / mid);
+        if (j < o.spans) y[static_cast<std::size_t>(j)] = -0.5 * o.offset;
+      }
+    }
+    if (sec.overlap.spans > 0) {  // leaving wire
+      const OverlapConfig& o = sec.overlap;
+      const double mid = 0.5 * o.spans;
+      for (int j = 0; j <= o.spans; ++j) {
+        const std::size_t i = nsup - 1 - static_cast<std::size_t>(o.spans) + static_cast<std::size_t>(j);
+        rise[i] = o.rise * std::max(0.0, (j - mid) / mid);
+        if (j > 0) y[i] = 0.5 * o.offset;
+      }
+    }
+    s.support_staggers = y;
+    if (std::any_of(rise.begin(), rise.end(), [](double r) { return r != 0.0; })) s.support_rise = rise;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
 
 // Throws InputError listing every violated rule, each with its key path under `root`.
 inline void validate(const CatenaryConfig& config, const std::string& root = "catenary") { schema::validate(config, root); }
