@@ -4,6 +4,13 @@ hstsim_add_gtest(test_pantograph_contact
   LABELS unit)
 target_include_directories(test_pantograph_contact PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
+# Tension sections with overlaps: static shape, anchors, quasi-static passage, contact sum, input.
+hstsim_add_gtest(test_tension_sections
+  SOURCES test_tension_sections.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)
+target_include_directories(test_tension_sections PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 # EN 50318:2002 reference model at 250 and 300 km/h through the command line (about 1.5 min
 # each on one core): a long validation, run with ctest -L long.
 hstsim_add_gtest(test_en50318_reference
