@@ -19,3 +19,12 @@ hstsim_add_gtest(test_en50318_reference
   LABELS long)
 target_compile_definitions(test_en50318_reference PRIVATE HSTSIM_EXE="$<TARGET_FILE:hstsim>")
 add_dependencies(test_en50318_reference hstsim)
+
+# The overlap case from the command line: restart after kill -9, two threads, bad input.
+hstsim_add_gtest(test_overlap_cli
+  SOURCES test_overlap_cli.cpp
+  LIBS hstsim_io
+  LABELS validation)
+target_compile_definitions(test_overlap_cli PRIVATE HSTSIM_EXE="$<TARGET_FILE:hstsim>" HSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_overlap_cli hstsim)
+target_include_directories(test_overlap_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
