@@ -269,11 +269,16 @@ struct PoleMotionConfig {
 // section's) mirrors it (`rise` at O_0, working height from the middle on). So in a 2-span
 // overlap both wires are at working height at the middle support; in a 3-span overlap they
 // cross at the middle of the central span, each rise/3 above working height at its ends.
-// Laterally the leaving wire is at +offset/2 at O_1 … O_n, the entering wire at −offset/2 at
-// O_0 … O_{n−1} (the other supports keep the alternating stagger).
+// Laterally (sections.cpp) the two wires run offset apart at the inner supports O_1 … O_{n−1}
+// (leaving +offset/2, entering −offset/2), the raised ends head out towards their anchors
+// (leaving +(offset/2 + stagger) at O_n, entering −(offset/2 + stagger) at O_0), and each
+// section's alternating stagger is phased so that the wire comes from the other side (leaving
+// −stagger at O_0, entering +stagger at O_n): every support of every wire has a stagger kink, so
+// every pivoted steady arm has its pull (a wire straight through a support would leave the arm
+// without vertical stiffness).
 struct OverlapConfig {
   int spans = 0;        // -, 0: no overlap (the line's last section)
-  double offset = 0.4;  // m [recall: the wires ±0.2 m about the track centre at the overlap supports]
+  double offset = 0.4;  // m [recall: the wires ±0.2 m about the track centre at the inner overlap supports]
   double rise = 0.5;    // m [chosen: within the usual 0.1–0.5 m; the leaving wire well clear of the strip at O_n]
 
   template <class V>
@@ -458,44 +463,9 @@ struct CatenaryConfig {
 };
 
 // The FE configurations of the tension sections (config.sections non-empty): each the shared
-// configuration with its own start, span_count, stagger and rise per support (OverlapConfig).
-// The stagger alternates by the support's index on the whole line (from catenary.start).
-inline std::vector<CatenaryConfig> sectionConfigs(const CatenaryConfig& c) {
-  std::vector<CatenaryConfig> out;
-  const double L = c.typical_span.length;
-  for (std::size_t k = 0; k < c.sections.size(); ++k) {
-    const TensionSectionConfig& sec = c.sections[k];
-    CatenaryConfig s = c;
-    s.sections.clear();
-    s.start = sec.start;
-    s.span_count = sec.span_count;
-    const std::size_t nsup = static_cast<std::size_t>(sec.span_count) + 1;
-    const long first = std::lround((sec.start - c.start) / L);
-    std::vector<double> y(nsup), rise(nsup, 0.0);
-    for (std::size_t j = 0; j < nsup; ++j) y[j] = ((first + static_cast<long>(j)) % 2 == 0 ? 1.0 : -1.0) * c.stagger;
-    if (k > 0) {  // entering wire of the previous overlap
-      const OverlapConfig& o = c.sections[k - 1].overlap;
-      const double mid = 0.5 * o.spans;
-      for (int j = 0; j <= o.spans; ++j) {
-        rise[static_cast<std::size_t>(j)] = o.rise * std::max(0.0, (mid - j) / mid);
-        if (j < o.spans) y[static_cast<std::size_t>(j)] = -0.5 * o.offset;
-      }
-    }
-    if (sec.overlap.spans > 0) {  // leaving wire
-      const OverlapConfig& o = sec.overlap;
-      const double mid = 0.5 * o.spans;
-      for (int j = 0; j <= o.spans; ++j) {
-        const std::size_t i = nsup - 1 - static_cast<std::size_t>(o.spans) + static_cast<std::size_t>(j);
-        rise[i] = o.rise * std::max(0.0, (j - mid) / mid);
-        if (j > 0) y[i] = 0.5 * o.offset;
-      }
-    }
-    s.support_staggers = y;
-    if (std::any_of(rise.begin(), rise.end(), [](double r) { return r != 0.0; })) s.support_rise = rise;
-    out.push_back(std::move(s));
-  }
-  return out;
-}
+// configuration with its own start, span_count, stagger and rise per support (OverlapConfig;
+// sections.cpp).
+std::vector<CatenaryConfig> sectionConfigs(const CatenaryConfig& config);
 
 // Throws InputError listing every violated rule, each with its key path under `root`.
 inline void validate(const CatenaryConfig& config, const std::string& root = "catenary") { schema::validate(config, root); }

@@ -87,10 +87,10 @@ TEST(TensionSections, EachSectionIsShapeFoundToItsDesignHeightsAndTheOverlapGeom
   const double tol = 1e-8, h = c.contact_wire_height, hs = c.system_height, r = 0.5;
   // Expected contact-wire heights (above h) and staggers at the overlap supports O_0 … O_3
   // (120, 180, 240, 300 m): leaving wire (section 1) 0, 0, r/3, r; entering wire (section 2)
-  // r, r/3, 0, 0; leaving +0.2 m at O_1 … O_3, entering −0.2 m at O_0 … O_2; O_0 of the leaving
-  // wire and O_3 of the entering wire keep the alternating stagger (support 2: +0.2, support 5: −0.2).
+  // r, r/3, 0, 0. Laterally the leaving wire comes from −0.2 m at O_0, runs at +0.2 m at the inner
+  // supports and heads out at +0.4 m at O_3; the entering wire mirrors it (−0.4, −0.2, −0.2, +0.2).
   const double rise[2][4] = {{0, 0, r / 3, r}, {r, r / 3, 0, 0}};
-  const double y[2][4] = {{0.2, 0.2, 0.2, 0.2}, {-0.2, -0.2, -0.2, -0.2}};
+  const double y[2][4] = {{-0.2, 0.2, 0.2, 0.4}, {-0.4, -0.2, -0.2, 0.2}};
   for (int k = 0; k < 2; ++k) {
     cat::CatenaryFe m(sc[static_cast<std::size_t>(k)]);
     const Vector q = m.staticEquilibrium();
@@ -107,6 +107,10 @@ TEST(TensionSections, EachSectionIsShapeFoundToItsDesignHeightsAndTheOverlapGeom
       if (mw >= 0) worst = std::max(worst, std::abs(m.nodePosition(cat::kMessenger, m.supportNode(j), q).z() - (design + hs)));
     }
     std::printf("section %d: %zu supports, %lld DOFs, worst height error %.2e m\n", k + 1, xs.size(), static_cast<long long>(m.dofCount()), worst);
+    // Every wire has a stagger kink at every support, so every pivoted arm has its pull: the
+    // smallest is one 0.2 m kink over one 60 m span, H = T·0.2/60 = 66.7 N (66.7 N/m on a 1 m arm).
+    for (std::size_t j = 0; j < xs.size(); ++j)
+      if (m.supportHasSteadyArm(j)) EXPECT_GE(m.steadyArmStiffness(j), 20000.0 * 0.2 / 60.0 - 1e-9) << "section " << k + 1 << " support " << j;
     EXPECT_LT(worst, tol);
     // The overlap supports and their prescribed heights and staggers.
     for (int o = 0; o < 4; ++o) {
