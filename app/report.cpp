@@ -55,10 +55,12 @@ nlohmann::json currentCollection(const io::ResultsReader& r, const CaseConfig& c
   nlohmann::json list = nlohmann::json::array();
   const auto window = evaluationWindow(cfg);
   const double fs = t.rows() > 1 ? (t.rows() - 1) / (t(t.rows() - 1, 0) - t(0, 0)) : 0.0;
-  // Uplift at the steady arms inside the window: columns "support_<j>_x_<chainage>".
+  // Uplift at the steady arms inside the window: columns "support_<j>_x_<chainage>", of the
+  // catenary or of every tension section (catenary_<k>/steady_arm_uplift).
   double uplift = 0;
   const auto series = r.seriesPaths();
-  if (const std::string arm = "catenary/steady_arm_uplift"; std::find(series.begin(), series.end(), arm) != series.end()) {
+  for (const std::string& arm : series) {
+    if (arm.rfind("catenary", 0) != 0 || !arm.ends_with("/steady_arm_uplift")) continue;
     const Eigen::MatrixXd u = r.read(arm);
     const auto cols = r.columns(arm);
     for (std::size_t c = 0; c < cols.size(); ++c) {

@@ -139,9 +139,10 @@ def pantograph_window(run, pantograph: str, window: tuple[float, float]) -> dict
     out = {"first": first, "last": last,
            "loss_of_contact_pct": 100.0 * float(np.count_nonzero(total[first:last] <= 0.0)) / (last - first)}
     uplift = 0.0
-    if run.has("catenary/steady_arm_uplift"):
-        u = run.array("catenary/steady_arm_uplift")
-        for c, col in enumerate(run.columns("catenary/steady_arm_uplift")):
+    # The catenary's steady arms, or every tension section's (catenary_<k>/steady_arm_uplift).
+    for arm in [n for n in run.names if n.startswith("catenary") and n.endswith("/steady_arm_uplift")]:
+        u = run.array(arm)
+        for c, col in enumerate(run.columns(arm)):
             xc = _x_of(col)
             if window[0] <= xc <= window[1]:
                 uplift = max(uplift, float(u[:, c].max()))
