@@ -61,7 +61,7 @@ def main():
     if both.any():
         print(f"both wires in contact: {x[both].min():.2f} - {x[both].max():.2f} m ({np.count_nonzero(both)} samples)")
 
-    fig, ax = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    fig, ax = plt.subplots(2, 1, figsize=(10, 7))
     sel = (x >= 100.0) & (x <= 560.0)
     ax[0].plot(x[sel], total[sel], color="0.75", lw=0.6, label="total, raw")
     ax[0].plot(x[sel], lp[sel], color="k", lw=1.2, label="total, 20 Hz low-pass")
@@ -74,6 +74,8 @@ def main():
     ax[1].plot(x[zoom], total[zoom], color="k", lw=1.0, label="total, raw")
     for w, r in enumerate(wires):
         ax[1].plot(x[zoom], r[zoom], lw=1.0, label=f"wire of section {w + 1}, raw")
+    ax[1].set_xlim(300.0, 360.0)
+    ax[0].set_xlabel("pantograph chainage (m)")
     ax[1].set_xlabel("pantograph chainage (m)")
     ax[1].set_ylabel("contact force (N)")
     ax[1].set_title("central span of the overlap (300-360 m): the transfer")
