@@ -19,6 +19,7 @@
 #include "coupling/wheel_rail/vehicle_contact.hpp"
 #include "subsystems/bridge/viaduct_config.hpp"
 #include "subsystems/catenary/catenary_config.hpp"
+#include "subsystems/mast/mast_config.hpp"
 #include "subsystems/ground_motion/ground_motion.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
@@ -254,6 +255,7 @@ struct CaseConfig {
   std::optional<track::TrackConfig> track;
   std::optional<moving_loads::SprungMassConfig> sprung_masses;
   std::optional<catenary::CatenaryConfig> catenary;
+  std::optional<mast::MastConfig> masts;
   std::vector<pantograph::PantographConfig> pantographs;
   std::optional<train::LongitudinalTrainConfig> longitudinal_train;
   std::optional<LineConfig> line;
@@ -280,6 +282,8 @@ struct CaseConfig {
     v.optionalSection("track", track, {"", "Ballastless track window: rails on fasteners on FE slabs on CA mortar, on the bridge deck or an embankment; loaded by train or sprung_masses"});
     v.optionalSection("sprung_masses", sprung_masses, {"", "Train of moving sprung masses (wheelset on Hertz springs, sprung mass on the primary suspension) on the track's rails; needs track"});
     v.optionalSection("catenary", catenary, {"", "Overhead contact line (3D FE catenary); needs pantographs"});
+    v.optionalSection("masts", masts,
+                      {"", "Catenary masts at every support: cantilevers with their first bending modes, standing on the viaduct deck or the ground; needs catenary"});
     v.list("pantographs", pantographs, {"", "Pantographs running under the catenary (lumped-mass models)"});
     v.optionalSection("longitudinal_train", longitudinal_train,
                       {"", "Longitudinal train dynamics: cars, car-end connections, traction/braking, car-by-car (cyclic-variable) integration"});
@@ -288,7 +292,7 @@ struct CaseConfig {
     v.optionalSection("multibody_train", multibody_train,
                       {"", "Train of multibody cars (vehicle library car types) with car-end connections, car by car (cyclic-variable method) in partitions; needs line and wheel_rail"});
     v.optionalSection("wheel_rail", wheel_rail, {"", "Wheel-rail contact of the vehicle: profiles, contact table, creep model"});
-    v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires, cars)"});
+    v.optionalSection("wind", wind, {"", "The case's wind (mean, gust, turbulence), sampled by every subsystem that feels wind (catenary wires, cars, the viaduct's deck)"});
     v.optionalSection("aerodynamics", aerodynamics,
                       {"", "Quasi-steady aerodynamic loads on the cars from the wind (coefficient tables per car position, coupling/aero_car); needs wind and vehicle or multibody_train"});
     v.optionalSection("power_supply", power_supply,
@@ -305,6 +309,31 @@ struct CaseConfig {
     v.check(!fsi || std::none_of(pantographs.begin(), pantographs.end(), [](const auto& p) { return p.car >= 0; }), "fsi",
             "the fluid-structure coupling and pantographs on the cars both write the cars' attached loads: not together yet");
     v.check(!sprung_masses || track.has_value(), "sprung_masses", "the sprung masses run on the track's rails: needs track");
+    if (bridge && bridge->wind) {
+      // The deck's wind loads (coupling/aero_deck) sample the case's one wind field at the deck's
+      // height over the whole deck and the whole run.
+      v.check(wind.has_value(), "bridge.wind", "the deck's wind loads sample the case's wind field: the case needs a wind section");
+      v.check(!track, "bridge.wind",
+              "wind on the deck is not available with a track yet (there the girders belong to the track structure, coupling/track): leave bridge.wind out");
+      v.check(!earthquake, "bridge.wind",
+              "wind on the deck together with an earthquake is not available yet (the relative air velocity needs the deck's absolute velocity): leave one out");
+      if (wind && wind->turbulence && !track) {
+        const auto& t = *wind->turbulence;
+        double deck_end = bridge->start;
+        for (double span : bridge->spans) deck_end += span;
+        const double t1 = t.start + t.spacing * static_cast<double>(t.pointCount() - 1);
+        v.check(t.start <= bridge->start && t1 >= deck_end, "wind",
+                "wind.turbulence must cover the deck: start <= " + slab::detail::num(bridge->start) + " m and start + length >= " + slab::detail::num(deck_end) + " m");
+        v.check(t.duration >= simulation.start_time + simulation.duration, "wind",
+                "wind.turbulence.duration must be at least the run's end time (start_time + duration): the series is periodic");
+        const auto [lo, hi] = std::minmax_element(t.heights.begin(), t.heights.end());
+        v.check(t.heights.empty() || (bridge->wind->deck_height >= *lo && bridge->wind->deck_height <= *hi), "bridge.wind.deck_height",
+                "the deck samples the turbulence at deck_height = " + slab::detail::num(bridge->wind->deck_height) +
+                    " m: it must lie within wind.turbulence.heights (each level has its own intensity and length scale; list the deck's height as a level)");
+      }
+    }
+    v.check(!(wind && bridge && !track && !bridge->wind), "bridge",
+            "the case has wind and a viaduct: give bridge.wind (the deck section's height and coefficients), so that the deck feels the same air as the rest");
     if (track) {
       const int loads = int(train.has_value()) + int(sprung_masses.has_value()) + int(vehicle.has_value()) + int(multibody_train.has_value());
       v.check(loads == 1, "track",
@@ -385,6 +414,7 @@ struct CaseConfig {
               "checkpoint.segment must be a multiple of track.substructure_interval macro steps");
     }
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
+    checkMasts(v);
     if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
     if (power_supply && longitudinal_train)
       v.check(couplings.train_supply.track < static_cast<int>(power_supply->line.tracks.size()), "couplings",
@@ -425,7 +455,7 @@ struct CaseConfig {
               "line.irregularity must cover the wheels' path: from start - (bogie_semi_spacing + semi_wheelbase) to the car's last chainage + the same");
     }
     {
-      std::set<std::string> names{"time", "bridge", "train", "catenary", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
+      std::set<std::string> names{"time", "bridge", "train", "catenary", "masts", "rail", "track_structure", "sprung_masses", "vehicle", "longitudinal_train", "multibody_train", "power_supply"};
       bool unique = true;
       for (const auto& p : pantographs) unique = names.insert(p.name).second && unique;
       v.check(unique, "pantographs", "pantograph names must differ from each other and from time, bridge, train, catenary, rail, track_structure, sprung_masses, vehicle, longitudinal_train, multibody_train");
@@ -435,8 +465,8 @@ struct CaseConfig {
     checkPantographsOnCars(v);
     checkAerodynamics(v);
     if (catenary) {
-      double first = catenary->start, last = first;
-      for (const auto& sp : catenary->effectiveSpans()) last += sp.length;
+      // The first to the last support of the line (of all its tension sections).
+      const auto [first, last] = catenary->supportRange();
       bool inside = true;
       for (const auto& p : pantographs) {
         // x0 is the chainage at t = 0; the run covers [start_time, start_time + duration].
@@ -477,7 +507,9 @@ struct CaseConfig {
     if (output.fields) {
       // The meshes this case can draw (the components that are field sources).
       std::vector<std::string> have;
-      if (catenary) have.push_back("catenary");
+      if (catenary && catenary->sections.empty()) have.push_back("catenary");
+      if (catenary)  // one mesh per tension section, named as its component
+        for (std::size_t k = 0; k < catenary->sections.size(); ++k) have.push_back("catenary_" + std::to_string(k + 1));
       if (bridge && !track) have.push_back("deck");
       if (vehicle || multibody_train) {
         auto drawn = [](const vehicle::CarTypeConfig& c) { return c.carbody_length > 0 && c.carbody_width > 0 && c.carbody_height > c.floor_height; };
@@ -530,6 +562,38 @@ struct CaseConfig {
   // run on rigid track at constant speed on a straight, level line (the catenary is built
   // straight); then the pantograph's speed and x0 follow the car: speed = the car's, x0 = the
   // car centre's chainage at t = 0 + mount.x (given values must agree).
+  // The masts stand at the catenary's supports: on the deck they must lie on it (issue 15).
+  template <class V>
+  void checkMasts(V& v) {
+    if (!masts) return;
+    v.check(catenary.has_value(), "masts", "the masts carry the catenary's supports: needs catenary");
+    if (!catenary) return;
+    v.check(catenary->sections.empty(), "masts", "masts on a chain of tension sections (catenary.sections) are not wired yet: one catenary section with masts");
+    const bool on_deck = masts->foundation != mast::MastFoundation::kGround;
+    v.check(!on_deck || (bridge.has_value() && !track.has_value()), "masts",
+            "masts.foundation deck or deck_and_ground needs a bridge section without track (the moving-load viaduct); "
+            "masts on a track's viaduct are not available yet: use foundation ground");
+    if (!on_deck || !bridge || track) return;
+    double deck_end = bridge->start;
+    for (double span : bridge->spans) deck_end += span;
+    std::vector<double> x{catenary->start};
+    for (const auto& sp : catenary->effectiveSpans()) x.push_back(x.back() + sp.length);
+    std::string outside;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i] >= bridge->start && x[i] <= deck_end) ++inside;
+      else if (outside.empty()) outside = "support " + std::to_string(i) + " at x = " + slab::detail::num(x[i]) + " m";
+    }
+    const std::string deck = "[" + slab::detail::num(bridge->start) + ", " + slab::detail::num(deck_end) + "] m";
+    v.check(masts->foundation != mast::MastFoundation::kDeck || outside.empty(), "masts",
+            "masts.foundation is deck, but the catenary's " + outside + " is outside the deck " + deck +
+                " (use foundation deck_and_ground to stand it on the ground)");
+    v.check(inside > 0, "masts",
+            "masts.foundation " + std::string(masts->foundation == mast::MastFoundation::kDeck ? "deck" : "deck_and_ground") +
+                ": no catenary support stands on the deck " + deck + " (the catenary's supports from x = " + slab::detail::num(x.front()) +
+                " to " + slab::detail::num(x.back()) + " m do not match the bridge)");
+  }
+
   template <class V>
   void checkPantographsOnCars(V& v) {
     for (std::size_t i = 0; i < pantographs.size(); ++i) {
@@ -580,22 +644,36 @@ struct CaseConfig {
   }
 
   // Aerodynamic loads on the cars (issue 16): the cars and the wind must exist, the table of every
-  // car position the formation has must be given; pantographs on the cars are not combined yet
-  // (both couplings write the carbody's attached load).
+  // car position the formation has must be given, and the ground configuration must fit the line
+  // (pantographs on the cars combine: each coupling has its own slot of the carbody's attached load).
   template <class V>
   void checkAerodynamics(V& v) {
     if (!aerodynamics) return;
     v.check(wind.has_value(), "aerodynamics", "the aerodynamic loads come from the wind: give a wind section");
     v.check(vehicle.has_value() || multibody_train.has_value(), "aerodynamics", "the aerodynamic loads act on the cars: needs vehicle or multibody_train");
-    v.check(!track, "aerodynamics", "the aerodynamic loads act on cars on rigid track for now: leave the track section out");
+    // Each ground configuration is its own table set (aerodynamics.md §2, §8): the coupled line's
+    // foundation says which ones fit, and the car's height above the ground follows from it.
+    const std::string& g = aerodynamics->ground;
+    const bool on_viaduct = g == "viaduct" || g == "viaduct_barrier";
+    if (track) {
+      v.check(track->foundation != track::Foundation::kTransition, "aerodynamics",
+              "track.foundation transition changes the ground configuration at the abutment (embankment, then viaduct): one aerodynamics.ground per run, run the two sides separately");
+      v.check(track->foundation != track::Foundation::kViaduct || on_viaduct, "aerodynamics.ground",
+              "the track is on a viaduct (track.foundation viaduct): the ground configuration must be viaduct or viaduct_barrier, got '" + g + "'");
+      v.check(track->foundation != track::Foundation::kEmbankment || g == "embankment", "aerodynamics.ground",
+              "the track is on an embankment (track.foundation embankment): the ground configuration must be embankment, got '" + g + "'");
+    }
+    v.check(!(on_viaduct || g == "embankment") || aerodynamics->ground_height > 0, "aerodynamics.ground_height",
+            "on a " + g + " the car sits at the deck (or embankment crest) height, where the wind is stronger: give the top of rail's height above the surrounding ground (> 0 m)");
+    if (bridge && on_viaduct && track && track->foundation == track::Foundation::kViaduct)
+      v.check(aerodynamics->ground_height > bridge->piers.height, "aerodynamics.ground_height",
+              "the top of rail lies above the pier tops: ground_height must exceed bridge.piers.height (" + slab::detail::num(bridge->piers.height) + " m), got " +
+                  slab::detail::num(aerodynamics->ground_height));
     const std::size_t n = vehicle ? 1 : multibody_train ? multibody_train->formation.size() : 0;
     const auto& tb = aerodynamics->tables;
     v.check(n == 0 || !tb.head.empty(), "aerodynamics.tables.head", "the lead car (or the car on its own) needs the head table");
     v.check(n < 2 || !tb.tail.empty(), "aerodynamics.tables.tail", "a train's last car needs the tail table");
     v.check(n < 3 || !tb.middle.empty(), "aerodynamics.tables.middle", "the cars between the lead and the last car need the middle table");
-    bool on_car = false;
-    for (const auto& p : pantographs) on_car = on_car || p.car >= 0;
-    v.check(!on_car, "aerodynamics", "pantographs on the cars (pantographs[].car) and aerodynamic loads on the cars are not combined yet (both write the carbody's attached load)");
   }
 
   // Multibody cars (vehicle or multibody_train): the distance from the last car's rear wheelset

@@ -103,6 +103,10 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     train_ = std::make_unique<moving_loads::MovingLoadTrain>("train", *config_.train);
     bridge_ = std::make_unique<bridge::Viaduct>("bridge", *config_.bridge);
     if (config_.earthquake) bridge_->setGroundMotion(groundExcitation(*config_.earthquake));
+    // The deck in the case's wind (coupling/aero_deck): a load of the deck's own residual.
+    if (config_.bridge->wind)
+      deck_wind_ = std::make_unique<coupling::DeckWind>(*bridge_, *config_.bridge->wind, *wind_,
+                                                        coupling::trainOnDeck(*config_.train, config_.simulation.start_time));
     axle_loads_ = std::make_unique<coupling::AxleLoadsOnDeck>("axle_loads", config_.couplings.axle_loads.interval,
                                                               config_.couplings.axle_loads.predictor_lambda, *train_, *bridge_);
     // Gauss–Seidel order: the train moves first, so the deck integrates with the newest loads.
@@ -111,30 +115,55 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     scheduler_.add(*axle_loads_);
   }
   if (config_.catenary) {
-    catenary_ = std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get());
+    std::vector<catenary::Catenary*> sections;
+    if (config_.catenary->sections.empty()) {
+      catenaries_.push_back(std::make_unique<catenary::Catenary>("catenary", *config_.catenary, wind_.get()));
+    } else {
+      // A chain of tension sections: each its own FE model and component; they meet only
+      // through the pantographs' strips in the overlaps.
+      const auto configs = catenary::sectionConfigs(*config_.catenary);
+      for (std::size_t k = 0; k < configs.size(); ++k) {
+        catenaries_.push_back(std::make_unique<catenary::Catenary>("catenary_" + std::to_string(k + 1), configs[k], wind_.get()));
+        catenaries_.back()->recordContactForce(true);
+      }
+    }
+    for (auto& c : catenaries_) sections.push_back(c.get());
     std::vector<pantograph::Pantograph*> pans;
     // The working height: where the pantograph runs on average over the evaluation window,
-    // pressing with its static force (the wire's uplift under it included).
+    // pressing with its static force (the wire's uplift under it included). The force is the
+    // still-air one (F_aero at the running speed) even in a case with wind: the pantograph is
+    // adjusted for its running speed, not for the day's wind.
     const auto window = evaluationWindow(config_);
     for (auto pc : config_.pantographs) {
       if (pc.static_force_at_working_height) {
         const pantograph::PantographModel probe(pc);
         double force = pc.static_uplift;
         for (std::size_t i = 0; i < probe.stripCount(); ++i) force += probe.aeroUplift(i);
-        const double working_height = coupling::meanWorkingHeight(*catenary_, window[0], window[1], force);
+        const double working_height = coupling::meanWorkingHeight(sections, window[0], window[1], force);
         pc.reference_height = coupling::workingReferenceHeight(pc, working_height, config_.couplings.pantograph_contact.stiffness);
       }
       pantographs_.push_back(std::make_unique<pantograph::Pantograph>(pc));
       pans.push_back(pantographs_.back().get());
     }
     contact_ = std::make_unique<coupling::PantographCatenaryContact>("pantograph_contact", config_.couplings.pantograph_contact,
-                                                                     *catenary_, pans);
+                                                                     sections, pans);
+    // The pantographs' aerodynamic uplift from the apparent wind (head-wind component) when the
+    // case has wind; the wires' ground reference for the strips' height.
+    if (wind_) contact_->sampleWind(*wind_, config_.catenary->wind.rail_height);
     // Pantographs start pressed against the wire's static equilibrium, in force balance.
     contact_->seatPantographs(config_.simulation.start_time);
     // Gauss–Seidel order: the small pantographs first, then the catenary, both with the
     // contact forces exchanged at the start of the step.
     for (auto& p : pantographs_) scheduler_.add(*p);
-    scheduler_.add(*catenary_);
+    if (config_.masts) {
+      // Masts on the deck (or the ground) carry the poles: deck → masts → pole bases, exchanged
+      // before the masts and the catenary advance (coupling/catenary_deck). One tension section
+      // (the case check refuses masts with catenary.sections).
+      masts_ = coupling::buildMastsOnDeck(*config_.masts, *catenaries_.front(), bridge_.get(), {pans.begin(), pans.end()});
+      scheduler_.add(*masts_.masts);
+      scheduler_.add(*masts_.coupling);
+    }
+    for (auto& c : catenaries_) scheduler_.add(*c);
     // Pantographs on car roofs: the carbody's motion at the mount to the base, the base reaction
     // back to the carbody (coupling/pantograph_car), exchanged before the cars advance.
     if (std::any_of(config_.pantographs.begin(), config_.pantographs.end(), [](const auto& p) { return p.car >= 0; })) {
@@ -150,31 +179,18 @@ Simulation::Simulation(const CaseConfig& config, int threads)
       scheduler_.add(*pantograph_base_);
     }
     scheduler_.add(*contact_);
+    if (masts_.strip_wire) scheduler_.add(*masts_.strip_wire);  // outputs only, after the catenary
   }
   if (config_.aerodynamics && (vehicle_ || multibody_train_)) {
     // Quasi-steady aerodynamic loads on the carbodies (coupling/aero_car), exchanged before the
-    // cars advance; each car's table by its position in the formation.
-    const coupling::AerodynamicsConfig& ac = *config_.aerodynamics;
-    auto table = [&](const std::string& file, const char* position) -> const coupling::AeroCoefficientTable* {
-      for (const auto& t : aero_tables_)
-        if (t->file() == file) return t.get();
-      aero_tables_.push_back(std::make_unique<coupling::AeroCoefficientTable>(coupling::AeroCoefficientTable::read(file)));
-      const coupling::AeroCoefficientTable& t = *aero_tables_.back();
-      if (t.ground() != ac.ground)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for ground '" + t.ground() + "', the case's aerodynamics.ground is '" + ac.ground +
-                         "' (each ground configuration has its own table)");
-      if (t.position() != position)
-        throw InputError(file + ":1:1: aerodynamics.tables." + position + ": the table is for the " + t.position() + " car (its '# position:' line)");
-      return &t;
-    };
+    // cars advance (on rigid track, or on the rails of the track assembly, which added the cars'
+    // component); each car's table by its position in the formation.
     std::vector<vehicle::Car*> cars;
-    std::vector<const coupling::AeroCoefficientTable*> tables;
     std::vector<double> lengths;
     const Component* cars_component = vehicle_ ? static_cast<const Component*>(vehicle_.get()) : multibody_train_.get();
     const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();
     for (std::size_t i = 0; i < n; ++i) {
       cars.push_back(vehicle_ ? &vehicle_->car(i) : &multibody_train_->car(i));
-      tables.push_back(i == 0 ? table(ac.tables.head, "head") : i + 1 == n ? table(ac.tables.tail, "tail") : table(ac.tables.middle, "middle"));
       double length = 0;
       if (config_.vehicle) length = config_.vehicle->car.carbody_length;
       else
@@ -182,8 +198,8 @@ Simulation::Simulation(const CaseConfig& config, int threads)
           if (ct.name == config_.multibody_train->formation[i]) length = ct.carbody_length;
       lengths.push_back(length);
     }
-    aero_loads_ = std::make_unique<coupling::AerodynamicLoadsOnCars>("aerodynamics", ac, *wind_, *cars_component, cars, tables, lengths,
-                                                                    config_.simulation.start_time);
+    aero_loads_ = coupling::makeAerodynamicLoadsOnCars(*config_.aerodynamics, *wind_, *cars_component, cars, lengths, config_.simulation.start_time,
+                                                       aero_tables_);
     scheduler_.add(*aero_loads_);
   }
   if (config_.longitudinal_train) {
@@ -265,6 +281,7 @@ void Simulation::declareOutputs(OutputRecorder& out) {
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
   if (aero_loads_) aero_loads_->declareOutputs(out);
+  if (deck_wind_) deck_wind_->outputs.declareOutputs(out);
   if (fsi_) {
     std::vector<std::string> cols;
     for (std::size_t i = 0; i < vehicle_->carCount(); ++i)
@@ -281,6 +298,7 @@ void Simulation::recordOutputs(OutputRecorder& out) {
   out.record(time_series_, t);
   for (Component* c : scheduler_.components()) c->recordOutputs(out);
   if (aero_loads_) aero_loads_->recordOutputs(out);
+  if (deck_wind_) deck_wind_->outputs.recordOutputs(out);
   if (fsi_) {
     const Vector& f = fsi_->fluidLoads();
     const Vector& h = fsi_->handedLoads();

@@ -7,12 +7,14 @@
 // friction μ·F acts along the wire in the direction of travel. Staggered exchange: the force
 // from the states at the start of the macro step is held over the step (numerics.md: the
 // contact frequency ≈ 14 Hz allows an exchange every 0.25–1 ms).
+#include <array>
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
+#include "subsystems/wind/wind_field.hpp"
 
 namespace hstsim::coupling {
 
@@ -41,10 +43,18 @@ double workingReferenceHeight(const pantograph::PantographConfig& config, double
 // point), sampled every `spacing` m — where the pantograph runs on average, the wire's own
 // static uplift under the contact force included (it is ~F × elasticity, tens of mm).
 double meanWorkingHeight(catenary::Catenary& catenary, double x0, double x1, double force, double spacing = 5.0);
+// The same on a line of tension sections: at each sample the force on the section whose contact
+// wire hangs lowest there in its static equilibrium (the one the strip meets first).
+double meanWorkingHeight(const std::vector<catenary::Catenary*>& sections, double x0, double x1, double force, double spacing = 5.0);
 
 class PantographCatenaryContact final : public Coupling {
  public:
   PantographCatenaryContact(std::string name, const PantographContactConfig& config, catenary::Catenary& catenary,
+                            std::vector<pantograph::Pantograph*> pantographs);
+  // A line of tension sections (each its own component): every strip touches every contact
+  // wire under it, each through its own penalty contact; the strip feels the sum. Where the
+  // sections overlap two wires can carry force at once.
+  PantographCatenaryContact(std::string name, const PantographContactConfig& config, std::vector<catenary::Catenary*> sections,
                             std::vector<pantograph::Pantograph*> pantographs);
 
   void exchange(double t) override;
@@ -55,19 +65,38 @@ class PantographCatenaryContact final : public Coupling {
   // contact forces set. Call before the scheduler's initialize().
   void seatPantographs(double t0);
 
-  // Contact force per strip of pantograph p from the latest exchange, N.
+  // The case's wind for the pantographs' aerodynamic uplift: at every exchange (and when seating)
+  // each strip's F_aero(v) gets v = the air speed along its running direction, the running speed
+  // plus the along-track head-wind component of `wind` at the strip's chainage and height
+  // (rail_height + the strip's height above the rail; rail_height the top of rail above the
+  // ground, the catenary wires' catenary.wind.rail_height, so strips and wires see the same air).
+  // Without a call the uplift is evaluated at the running speed (still air), bitwise as before.
+  void sampleWind(const wind::WindField& wind, double rail_height);
+
+  // Contact force per strip of pantograph p from the latest exchange (all wires), N.
   const std::vector<double>& contactForces(std::size_t p) const { return forces_[p]; }
+  // The part of it on section c's contact wire: the latest exchange's loads on that section,
+  // strip by strip in pantograph order (N, vertical).
+  double sectionForce(std::size_t c, std::size_t strip) const { return loads_[c][strip].force.z(); }
+  std::size_t sectionCount() const { return catenaries_.size(); }
 
  private:
-  // Penetration of strip i of pantograph p at time t (m, > 0 in contact), from the current
-  // states; `lateral` receives the wire's lateral position on the strip.
-  double penetration(std::size_t p, std::size_t i, double t, double& lateral) const;
+  // The static contact-wire height at chainage x the strip meets first: the lowest of the
+  // sections covering x.
+  double lowestStaticWire(double x) const;
+
+  // The air speed along pantograph p's running direction at its strips (`wind_` set), at height z.
+  void setAirSpeeds(std::size_t p, double t, const double* z);
 
   PantographContactConfig config_;
-  catenary::Catenary& catenary_;
+  const wind::WindField* wind_ = nullptr;
+  double rail_height_ = 0;
+  std::array<double, pantograph::PantographModel::kMaxStrips> air_{};
+  std::vector<catenary::Catenary*> catenaries_;
   std::vector<pantograph::Pantograph*> pantographs_;
   std::vector<std::vector<double>> forces_, lateral_;
-  std::vector<catenary::WireLoad> loads_;
+  std::vector<std::vector<catenary::WireLoad>> loads_;  // [section][strip]
+  std::vector<double> penetration_, wire_y_;            // per section, scratch of one strip
 };
 
 }  // namespace hstsim::coupling
