@@ -142,5 +142,5 @@ couplings:
     interval: 1          # macro steps: carbody motion to the base, base reaction to the carbody
 
 current_collection:
-  window: [250.0, 350.0] # m: spans 5 and 6 of 10 (the pantograph passes them from 1.3 s to 2.3 s)
+  window: [200.0, 300.0] # m: spans 4 and 5 of 10 (the trailing pantograph passes them from 1.3 s to 2.3 s)
   lowpass: 20.0          # Hz

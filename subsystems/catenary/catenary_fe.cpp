@@ -562,7 +562,6 @@ bool CatenaryFe::dropperSlack(std::size_t i, VectorCRef q) const {
 // ---------------------------------------------------------------------------------------
 
 Eigen::Vector3d CatenaryFe::nodeReferencePosition(int wire, std::size_t node) const {
-  const CatenaryConfig& c = config_;
   if (wire == kContactWire) return {node_x_[node], node_y0_[node], node_zc0_[node]};
   // Messenger and stitch wire (straight at the messenger's height and lateral position).
   return {node_x_[node], node_ym0_[node], node_zm0_[node]};

@@ -88,6 +88,8 @@ TEST(PantographOnCarCli, OnTheFlexibleViaductTheBaseSitsOnTheSunkCarbodyAndTheRu
   const auto t2 = runHstsim("run " + whole + set + " -q --threads 2 -o '" + two.string() + "'");
   ASSERT_EQ(t2.code, 0) << t2.err;
   expectIdenticalResults(ref / "results.h5", two / "results.h5");
+}
+
 // The pantograph's base reaction and the aerodynamic load on the same carbody (two slots of the
 // car's attached load, both in the checkpoint) and the pantograph's uplift from the apparent wind
 // (its air speed in the checkpoint): kill -9 at step 150, restart from the checkpoint at step 100,

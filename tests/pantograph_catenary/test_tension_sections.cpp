@@ -109,8 +109,11 @@ TEST(TensionSections, EachSectionIsShapeFoundToItsDesignHeightsAndTheOverlapGeom
     std::printf("section %d: %zu supports, %lld DOFs, worst height error %.2e m\n", k + 1, xs.size(), static_cast<long long>(m.dofCount()), worst);
     // Every wire has a stagger kink at every support, so every pivoted arm has its pull: the
     // smallest is one 0.2 m kink over one 60 m span, H = T·0.2/60 = 66.7 N (66.7 N/m on a 1 m arm).
-    for (std::size_t j = 0; j < xs.size(); ++j)
-      if (m.supportHasSteadyArm(j)) EXPECT_GE(m.steadyArmStiffness(j), 20000.0 * 0.2 / 60.0 - 1e-9) << "section " << k + 1 << " support " << j;
+    for (std::size_t j = 0; j < xs.size(); ++j) {
+      if (m.supportHasSteadyArm(j)) {
+        EXPECT_GE(m.steadyArmStiffness(j), 20000.0 * 0.2 / 60.0 - 1e-9) << "section " << k + 1 << " support " << j;
+      }
+    }
     EXPECT_LT(worst, tol);
     // The overlap supports and their prescribed heights and staggers.
     for (int o = 0; o < 4; ++o) {
