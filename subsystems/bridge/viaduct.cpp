@@ -483,6 +483,22 @@ double deckPitch(const Vector12& d, double xi, double L) {
 }
 }  // namespace
 
+DeckMotion DeckMotionSource::groundMotionAt(double x, int derivative) const {
+  DeckMotion m;
+  const GroundExcitation* g = deckGroundExcitation();
+  if (!g) return m;
+  auto pick = [&](const ground_motion::GroundState& s) { return derivative == 0 ? s.displacement : derivative == 1 ? s.velocity : s.acceleration; };
+  const double t = deckTime();
+  if (g->lateral) m.displacement.y() = pick(g->lateral->at(t, x));
+  if (g->vertical) m.displacement.z() = pick(g->vertical->at(t, x));
+  return m;
+}
+
+DeckMotion Viaduct::deckMotionAt(double x, int derivative) const {
+  const auto y = derivative == 0 ? displacement() : derivative == 1 ? velocity() : acceleration();
+  return model_.deckMotion(x, y, time(), derivative);
+}
+
 DeckMotion ViaductModel::deckMotion(double x, VectorCRef q, double t) const { return deckMotion(x, q, t, 0); }
 
 DeckMotion ViaductModel::deckMotion(double x, VectorCRef y, double t, int derivative) const {

@@ -18,6 +18,7 @@
 #include "hstsim/core/frame_element.hpp"
 #include "hstsim/core/modal.hpp"
 #include "hstsim/core/structural_integrator.hpp"
+#include "subsystems/bridge/deck_motion.hpp"
 #include "subsystems/bridge/viaduct_config.hpp"
 #include "subsystems/ground_motion/ground_motion.hpp"
 
@@ -43,33 +44,6 @@ struct DeckLoad {
 struct DeckPointWeights {
   std::array<Index, 12> dofs{};
   std::array<double, 12> wx{}, wy{}, wz{};
-};
-
-struct DeckMotion {
-  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();  // of the girder axis, m
-  double roll = 0;                                          // rotation about x, rad
-  double pitch = 0;                                         // rotation about y (−∂u_z/∂x), rad
-};
-
-// Earthquake excitation at the supports (environment.md §1).
-//  absolute: the ground DOFs (pier bases, the ground side of the abutment bearings and of
-//            rigid-pier or spring-pier supports, rigidly fixed girder ends) get the prescribed
-//            ground displacement u_g(t − (x − x_ref)/c_app) in the excited direction(s); the
-//            free DOFs are absolute and carry the load −K_fg u_g − C_fg u̇_g − M_fg ü_g
-//            (M_fg: the consistent mass of the elements touching the ground). C_fg is the
-//            coupling block of the same damping as the free DOFs: Rayleigh αM + βK on the
-//            full (free + ground) matrices plus the bearing dashpots; modal damping has no
-//            ground coupling. The mass-proportional part αM therefore damps ABSOLUTE velocity:
-//            under rigid ground translation it adds the force −α(M_ff r + M_fg 1) u̇_g that the
-//            relative formulation does not have (environment.md notes the difference); the
-//            stiffness-proportional part and the dashpots act on deformation only.
-//  relative: uniform excitation only. q are displacements relative to the rigidly moving
-//            ground, f = −(M_ff r + M_fg 1) a_g(t) with r the rigid translation influence
-//            vector (1 on the lateral / vertical DOFs); damping acts on relative velocity.
-// deckMotion(x, q, t) gives the absolute motion in both formulations.
-struct GroundExcitation {
-  std::optional<ground_motion::GroundMotion> lateral, vertical;
-  EarthquakeFormulation formulation = EarthquakeFormulation::kAbsolute;
 };
 
 // Spans [first, first + count) of the configured viaduct (count 0: all of them). The track's
@@ -251,7 +225,7 @@ class ViaductModel final : public SecondOrderSystem {
   std::vector<int> dof_kind_;  // node-local DOF index 0..5 of every global DOF
 };
 
-class Viaduct final : public Component, public FieldSource {
+class Viaduct final : public Component, public FieldSource, public DeckMotionSource {
  public:
   Viaduct(std::string name, const ViaductConfig& config);
 
@@ -280,6 +254,12 @@ class Viaduct final : public Component, public FieldSource {
   Eigen::Map<const Vector> velocity() const { return integrator_->velocity(); }
   Eigen::Map<const Vector> acceleration() const { return integrator_->acceleration(); }
   double time() const { return integrator_->time(); }
+
+  // DeckMotionSource: the modelled deck is the whole configured one.
+  const ViaductConfig& deckConfig() const override { return model_.config(); }
+  double deckTime() const override { return time(); }
+  DeckMotion deckMotionAt(double x, int derivative) const override;
+  const GroundExcitation* deckGroundExcitation() const override { return model_.hasGroundMotion() ? &model_.groundExcitation() : nullptr; }
 
  private:
   ViaductModel model_;

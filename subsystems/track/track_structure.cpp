@@ -406,6 +406,27 @@ void TrackStructure::shiftWindow(double t, int slabs) {
   calls_ = 0;
 }
 
+const bridge::ViaductConfig& TrackStructure::deckConfig() const {
+  if (!hasDeck()) throw std::logic_error("TrackStructure::deckConfig: the track is not on a viaduct");
+  return *viaduct_config_;
+}
+
+const bridge::GroundExcitation* TrackStructure::deckGroundExcitation() const {
+  const bridge::ViaductModel* b = model_->viaduct();
+  return b && b->hasGroundMotion() ? &b->groundExcitation() : nullptr;
+}
+
+bridge::DeckMotion TrackStructure::deckMotionAt(double x, int derivative) const {
+  const bridge::ViaductModel& b = *model_->viaduct();
+  // Outside the span window the unmodelled spans carry no dynamic state of their own: at rest in
+  // the static position (zero), riding with the ground (the entering span's quasi-static state
+  // under uniform excitation is this rigid translation).
+  if (x < b.deckStart() || x > b.deckEnd()) return groundMotionAt(x, derivative);
+  const auto y = derivative == 0 ? displacement() : derivative == 1 ? velocity() : acceleration();
+  // The foundation's DOFs are the viaduct's, last in the state.
+  return b.deckMotion(x, y.tail(b.dofCount()), time(), derivative);
+}
+
 void TrackStructure::initialize(double t0) {
   Vector q, v;
   model_->initialState(t0, q, v);

@@ -105,7 +105,13 @@ class TrackStructureModel final : public SecondOrderSystem {
   Vector zero_slab_;                                // a slab's zero state (SlabFe's load needs one)
 };
 
-class TrackStructure final : public Component {
+// On a viaduct also the deck that the catenary's masts stand on (bridge::DeckMotionSource): the
+// girders' part of the state, read like bridge::Viaduct's deck. Over the configured viaduct but
+// outside the span window (unmodelled spans) the deck is taken at rest in its static position
+// moving rigidly with the ground (the earthquake's translation at that chainage, no rotation) —
+// the state an entering span starts from under uniform excitation, so a mast's base enters the
+// window continuously in displacement and velocity (README "The deck as a mast foundation").
+class TrackStructure final : public Component, public bridge::DeckMotionSource {
  public:
   TrackStructure(std::string name, const TrackConfig& config, const bridge::ViaductConfig* viaduct);
 
@@ -151,7 +157,15 @@ class TrackStructure final : public Component {
 
   Eigen::Map<const Vector> displacement() const { return integrator_->displacement(); }
   Eigen::Map<const Vector> velocity() const { return integrator_->velocity(); }
+  Eigen::Map<const Vector> acceleration() const { return integrator_->acceleration(); }
   double time() const { return integrator_->time(); }
+
+  // DeckMotionSource (on a viaduct: hasDeck(); deckConfig() throws std::logic_error otherwise).
+  bool hasDeck() const { return model_->viaduct() != nullptr; }
+  const bridge::ViaductConfig& deckConfig() const override;
+  double deckTime() const override { return time(); }
+  bridge::DeckMotion deckMotionAt(double x, int derivative) const override;
+  const bridge::GroundExcitation* deckGroundExcitation() const override;
 
  private:
   IntegratorStatistics carried_;  // of the integrators before window shifts
