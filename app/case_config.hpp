@@ -563,10 +563,12 @@ struct CaseConfig {
     v.check(catenary.has_value(), "masts", "the masts carry the catenary's supports: needs catenary");
     if (!catenary) return;
     const bool on_deck = masts->foundation != mast::MastFoundation::kGround;
-    v.check(!on_deck || (bridge.has_value() && !track.has_value()), "masts",
-            "masts.foundation deck or deck_and_ground needs a bridge section without track (the moving-load viaduct); "
-            "masts on a track's viaduct are not available yet: use foundation ground");
-    if (!on_deck || !bridge || track) return;
+    // On a track the deck is its structure's girders: the track must rest on the viaduct.
+    const bool has_deck = bridge.has_value() && (!track || track->foundation != track::Foundation::kEmbankment);
+    v.check(!on_deck || has_deck, "masts",
+            "masts.foundation deck or deck_and_ground needs a viaduct: a bridge section (the moving-load deck, or the track's "
+            "foundation viaduct or transition); use foundation ground");
+    if (!on_deck || !has_deck) return;
     double deck_end = bridge->start;
     for (double span : bridge->spans) deck_end += span;
     std::vector<double> x{catenary->start};

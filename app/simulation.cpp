@@ -141,7 +141,8 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     if (config_.masts) {
       // Masts on the deck (or the ground) carry the poles: deck → masts → pole bases, exchanged
       // before the masts and the catenary advance (coupling/catenary_deck).
-      masts_ = coupling::buildMastsOnDeck(*config_.masts, *catenary_, bridge_.get(), {pans.begin(), pans.end()});
+      const bridge::DeckMotionSource* deck = track_ ? track_->deck() : bridge_.get();  // the track's girders or the moving-load deck
+      masts_ = coupling::buildMastsOnDeck(*config_.masts, *catenary_, deck, {pans.begin(), pans.end()});
       scheduler_.add(*masts_.masts);
       scheduler_.add(*masts_.coupling);
     }

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
-#include "subsystems/bridge/viaduct.hpp"
+#include "subsystems/bridge/deck_motion.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "coupling/catenary_deck/strip_wire_lateral.hpp"
 #include "subsystems/mast/mast.hpp"
@@ -28,16 +28,18 @@ class MastBaseSource {
 
 // The viaduct deck (a point rigidly attached to the cross-section at the mast's lateral offset and
 // base height) for a mast on the deck; beyond the deck's ends the ground (at rest, or the
-// earthquake's ground motion at that chainage, wave passage included). `deck` may be null: every
-// mast then stands on the ground at rest. The deck's own time is the sampling time.
+// earthquake's ground motion at that chainage, wave passage included). The deck is either the
+// moving-load bridge::Viaduct or a track's track::TrackStructure on the viaduct (its
+// unmodelled spans: the documented rest with the ground). `deck` may be null: every mast then
+// stands on the ground at rest. The deck's own time is the sampling time.
 class DeckMastBases final : public MastBaseSource {
  public:
-  DeckMastBases(const bridge::Viaduct* deck, const mast::MastConfig& config, std::vector<double> chainages);
+  DeckMastBases(const bridge::DeckMotionSource* deck, const mast::MastConfig& config, std::vector<double> chainages);
   void sample(std::span<mast::MastBase> out) const override;
   bool onDeck(std::size_t i) const { return on_deck_[i]; }
 
  private:
-  const bridge::Viaduct* deck_;
+  const bridge::DeckMotionSource* deck_;
   double offset_, base_height_;
   std::vector<double> x_;
   std::vector<bool> on_deck_;
@@ -65,10 +67,10 @@ struct MastsAssembly {
   std::unique_ptr<MastsOnDeck> coupling;
   std::unique_ptr<StripWireLateral> strip_wire;  // output only: wire vs strip laterally at each head
 };
-// One mast at every support of the catenary. Throws InputError for a mast that must stand on
-// the deck and does not (foundation deck), or for foundation deck / deck_and_ground without a
-// deck.
-MastsAssembly buildMastsOnDeck(const mast::MastConfig& config, catenary::Catenary& catenary, const bridge::Viaduct* deck,
+// One mast at every support of the catenary, on `deck` (the moving-load viaduct, a track's
+// structure on the viaduct, or null). Throws InputError for a mast that must stand on the deck
+// and does not (foundation deck), or for foundation deck / deck_and_ground without a deck.
+MastsAssembly buildMastsOnDeck(const mast::MastConfig& config, catenary::Catenary& catenary, const bridge::DeckMotionSource* deck,
                                std::vector<const pantograph::Pantograph*> pantographs = {});
 
 }  // namespace hstsim::coupling

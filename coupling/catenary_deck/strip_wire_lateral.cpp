@@ -2,10 +2,10 @@
 
 namespace hstsim::coupling {
 
-StripWireLateral::StripWireLateral(std::string name, const catenary::Catenary& catenary, const bridge::Viaduct* deck,
+StripWireLateral::StripWireLateral(std::string name, const catenary::Catenary& catenary, const bridge::DeckMotionSource* deck,
                                    std::vector<const pantograph::Pantograph*> pantographs)
     : Component(std::move(name)), catenary_(catenary), deck_(deck), pantographs_(std::move(pantographs)) {
-  strip_height_ = catenary.model().config().contact_wire_height + (deck ? deck->model().config().load_height : 0.0);
+  strip_height_ = catenary.model().config().contact_wire_height + (deck ? deck->deckConfig().load_height : 0.0);
   row_.resize(pantographs_.size());
   zero_ = Vector::Zero(catenary.model().dofCount());
 }
@@ -21,13 +21,8 @@ double StripWireLateral::wireLateral(std::size_t i) const {
 double StripWireLateral::stripLateral(std::size_t i) const {
   if (!deck_) return 0.0;
   const double x = pantographs_[i]->position();
-  const bridge::ViaductModel& m = deck_->model();
-  if (x >= m.deckStart() && x <= m.deckEnd()) {
-    const bridge::DeckMotion d = m.deckMotion(x, deck_->displacement(), deck_->time());
-    return d.displacement.y() - strip_height_ * d.roll;
-  }
-  const auto& g = m.groundExcitation();
-  return g.lateral ? g.lateral->at(deck_->time(), x).displacement : 0.0;
+  const bridge::DeckMotion d = deck_->onConfiguredDeck(x) ? deck_->deckMotionAt(x, 0) : deck_->groundMotionAt(x, 0);
+  return d.displacement.y() - strip_height_ * d.roll;
 }
 
 void StripWireLateral::declareOutputs(OutputRecorder& out) {

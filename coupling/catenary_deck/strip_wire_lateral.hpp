@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "hstsim/core/cosim.hpp"
-#include "subsystems/bridge/viaduct.hpp"
+#include "subsystems/bridge/deck_motion.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
 
@@ -20,7 +20,7 @@ namespace hstsim::coupling {
 class StripWireLateral final : public Component {
  public:
   // `deck` may be null (ground at rest).
-  StripWireLateral(std::string name, const catenary::Catenary& catenary, const bridge::Viaduct* deck,
+  StripWireLateral(std::string name, const catenary::Catenary& catenary, const bridge::DeckMotionSource* deck,
                    std::vector<const pantograph::Pantograph*> pantographs);
 
   void initialize(double) override {}
@@ -39,7 +39,7 @@ class StripWireLateral final : public Component {
 
  private:
   const catenary::Catenary& catenary_;
-  const bridge::Viaduct* deck_;
+  const bridge::DeckMotionSource* deck_;
   std::vector<const pantograph::Pantograph*> pantographs_;
   double strip_height_;  // above the girder centroid, m
   int series_[3] = {-1, -1, -1};

@@ -54,6 +54,9 @@ struct TrackAssembly {
   const TrackStaticState& staticState() const { return static_state_; }
   // Sum of the vertical wheel loads on the rails (N, + down) as last exchanged.
   double railLoadSum() const;
+  // The viaduct deck under the track (the girders in the structure), for what stands on it (the
+  // catenary's masts); nullptr on an embankment.
+  const bridge::DeckMotionSource* deck() const { return structure->hasDeck() ? structure.get() : nullptr; }
 
  private:
   void lowerCarsOntoRails(double t);
