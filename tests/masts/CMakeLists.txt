@@ -4,6 +4,12 @@ hstsim_add_gtest(test_masts
   LABELS validation)
 target_include_directories(test_masts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
+hstsim_add_gtest(test_masts_on_track
+  SOURCES test_masts_on_track.cpp ../catenary/allocation_counter.cpp
+  LIBS hstsim_coupling hstsim_subsystems hstsim_io
+  LABELS validation)
+target_include_directories(test_masts_on_track PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
 hstsim_add_gtest(test_masts_cli
   SOURCES test_masts_cli.cpp
   LIBS hstsim_io

@@ -13,6 +13,7 @@
 
 #include "catenary/catenary_cases.hpp"
 #include "coupling/catenary_deck/masts_on_deck.hpp"
+#include "subsystems/bridge/viaduct.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/core/state_archive.hpp"

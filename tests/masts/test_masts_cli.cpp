@@ -27,7 +27,8 @@ void expectBadInput(const std::string& set, const std::string& fragment, const s
 }  // namespace
 
 TEST(MastsCli, ShippedCasesValidate) {
-  for (const char* c : {"cases/catenary_on_viaduct/300kmh.yaml", "cases/catenary_on_viaduct/el_centro.yaml"}) {
+  for (const char* c : {"cases/catenary_on_viaduct/300kmh.yaml", "cases/catenary_on_viaduct/el_centro.yaml",
+                        "cases/catenary_on_viaduct/track_el_centro.yaml"}) {
     const Result v = runHstsim(std::string("validate ") + c);
     EXPECT_EQ(v.code, 0) << c << "\n" << v.err;
     EXPECT_NE(v.out.find("masts"), std::string::npos) << v.out;
@@ -68,4 +69,13 @@ TEST(MastsCli, BadInputHasFileLineColumnAndExitOne) {
                              "--set masts.bending_stiffness_longitudinal=1e7 --set masts.mass_per_length=93");
   EXPECT_EQ(q.code, 1) << q.err;
   EXPECT_NE(q.err.find("needs catenary"), std::string::npos) << q.err;
+}
+
+// On a track's viaduct the same deck rules hold (the deck: the configured viaduct under the track).
+TEST(MastsCli, TrackOnViaductDeckRules) {
+  const Result r = runHstsim("validate cases/catenary_on_viaduct/track_el_centro.yaml --set masts.foundation=deck");
+  EXPECT_EQ(r.code, 1) << r.err;
+  // Reported at the masts section's first key (line 99, column 3).
+  EXPECT_NE(r.err.find("track_el_centro.yaml:99:3: masts:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("support 0 at x = -60 m is outside the deck [0, 128] m"), std::string::npos) << r.err;
 }
