@@ -1,7 +1,8 @@
 # The earthquake variant of crh380a_8car_viaduct_catenary_350kmh.yaml: El Centro 1940 S90W laterally,
 # scaled to 0.2 g, its peak mid-crossing (as cases/train_track_bridge/crh380a_8car_viaduct_el_centro.yaml):
-# ground -> piers -> girders -> slabs -> rails -> wheels -> cars -> pantograph. The wire's lateral
-# position on the strip (pantograph/contact_lateral) is the strip-wire relative motion. Otherwise:
+# ground -> piers -> girders -> slabs -> rails -> wheels -> cars -> pantograph, and ground -> piers ->
+# deck -> masts -> wires. The wire's lateral position on the strip (pantograph/contact_lateral) is
+# the strip-wire relative motion. Otherwise:
 # The whole coupled system (issue 15): the 8-car CRH380A-like multibody EMU at 350 km/h on CRTS II
 # slab track on sixteen 32 m box girders (cases/train_track_bridge/crh380a_8car_viaduct_350kmh.yaml:
 # every wheel on the flexible rails, rails on slabs on girders on piers, sliding windows, TB/T 3352
@@ -9,7 +10,7 @@
 # Chinese 350 km/h simple catenary (cases/library/catenary_cn350_simple.yaml). The pantograph's base
 # follows the carbody at its mount (coupling/pantograph_car), so the bridge's and the track's motion
 # reach the contact through the train; its base reaction acts back on the carbody.
-# The catenary here stands on rigid ground (its masts on the deck: issue 15, "Masts on the viaduct").
+# The catenary's masts stand on the deck (the masts section below).
 # Every key: docs/case-format.md.
 case:
   name: crh380a_8car_viaduct_catenary_el_centro
@@ -118,6 +119,12 @@ catenary:
   # The catenary advances every 10 macro steps (1 ms, its validated step and exchange: the
   # EN 50318 and CN cases run at 1 ms) while the cars and rails step at 0.1 ms.
   advance_interval: 10
+
+# The masts stand on the deck (the support beyond the deck's end at 550 m on the ground): ground ->
+# piers -> deck -> masts -> wires, together with ground -> track -> train -> pantograph.
+masts:
+  include: ../library/mast_h_beam_example.yaml
+  foundation: deck_and_ground
 
 pantographs:
   - include: ../library/pantograph_dsa380.yaml

@@ -8,7 +8,8 @@
 # Chinese 350 km/h simple catenary (cases/library/catenary_cn350_simple.yaml). The pantograph's base
 # follows the carbody at its mount (coupling/pantograph_car), so the bridge's and the track's motion
 # reach the contact through the train; its base reaction acts back on the carbody.
-# The catenary here stands on rigid ground (its masts on the deck: issue 15, "Masts on the viaduct").
+# The catenary here stands on rigid ground: the deck at rest under a train moves its masts by
+# under 1 mm; the El Centro variant puts the masts on the deck (`masts:`).
 # Every key: docs/case-format.md.
 case:
   name: crh380a_8car_viaduct_catenary_two_pantographs_350kmh
