@@ -27,9 +27,27 @@
 // τ = L/U_rel (L = the car's carbody length, the spatial averaging of gusts over the car; exact
 // discretisation over the exchange interval, each exchange's sample held over the interval before
 // it; the state in the checkpoint).
-// The coefficients are track-fixed (the table's ψ is the yaw against the track). A flexible carbody
-// is refused (the distribution of the air load over its modal points is not known from a
-// six-component table): InputError at construction.
+// The coefficients are track-fixed (the table's ψ is the yaw against the track).
+// Flexible carbody (vehicle.car.flexible_carbody): the rigid DOFs get the whole six-component load
+// as above (in the mean-axis frame the modes do not change the rigid equations), and the modes
+// get the generalised forces of a line load. CHOSEN: the quasi-steady side force, lift and
+// rolling moment per unit length are uniform over the car's aerodynamic length L (the car type's
+// carbody_length, centred on the car middle), on the line through R along the carbody (track
+// centre line, top of rail): f_y = F_y/L, f_z = F_z/L, m_x = M_x,R/L, so that the line load's
+// resultant about R is (F_y, F_z, M_x) exactly. The drag F_x and the pitch and yaw moments M_y,
+// M_z stay on the rigid DOFs only (their spread along the car is not known from the table; a
+// linear spread would excite only the antisymmetric bending modes). The generalised force of
+// mode k is Q_k = ∫_L (f_y Φ_k,y + f_z Φ_k,z + m_x Ψ_k,x) dx with the shapes on the line
+// interpolated along x from the modal file's points that give rotations (modalLineWeights): each
+// point's displacement is carried to the line below it by its rotation (rigid cross-section, the
+// beam kinematics of the file's modes: u_line = u_P + Ψ_P × (r_line − r_P)); of the points at
+// one x (within the file's tolerance) the one nearest the line; a natural cubic spline through
+// them and linear beyond the outermost ones (a free end carries no bending moment: no curvature
+// there). The loads are in the carbody's axes (as the rigid part), held over the interval, in this
+// coupling's own attached modal slot. Per mode, (∫Φ_y, ∫Φ_z, ∫Ψ_x)/L are computed once at
+// construction: each exchange is a dot product. Note: for a free-free beam of uniform mass the
+// modes are orthogonal to the rigid translation and rotation (∫μΦ dx = 0), so a uniform line load
+// excites them only through a non-uniform mass and the interpolation between the file's points.
 #include <array>
 #include <memory>
 #include <string>
@@ -105,6 +123,17 @@ CarAeroLoad quasiSteadyLoad(const AeroCoefficientTable& table, const wind::Appar
 // (F, M_R) about R to (F, M_G) about G: M_G = M_R + d × F with d = r_R − r_G.
 std::array<double, 6> transferLoad(const std::array<double, 6>& at_r, const vehicle::Vec3& d);
 
+// The line load's weights on the modes of a flexible carbody (see the header comment): per mode k
+// (∫Φ_k,y dx, ∫Φ_k,z dx, ∫Ψ_k,x dx) / (x_end − x_begin) over [x_begin, x_end] on the line
+// y = 0, z = line_z (carbody axes, from the CoG), three per mode; and the modal file's points used
+// as stations (ordered by x). Throws InputError (naming `car`) when fewer than two stations lie
+// in [x_begin, x_end] (within the file's tolerance).
+struct ModalLineWeights {
+  std::vector<double> weights;  // 3 per mode: y, z, roll; 1/m·(shape unit)
+  std::vector<int> stations;    // point indices of the modal data
+};
+ModalLineWeights modalLineWeights(const vehicle::FlexibleCarbody& flex, double x_begin, double x_end, double line_z, const std::string& car);
+
 class AerodynamicLoadsOnCars;
 
 // The coupling for the cars of a case (the composition root's one call): reads each position's
@@ -123,7 +152,8 @@ class AerodynamicLoadsOnCars final : public Coupling {
  public:
   // tables: one per car (the car's position's table; not owned, must outlive the coupling);
   // lengths: the carbody length of each car (admittance); start_time: where the ramp starts.
-  // Throws InputError for a flexible carbody, and (rangeError) when the mean wind at the cars'
+  // Throws InputError for a flexible carbody without a carbody length or points to integrate
+  // the line load over (modalLineWeights), and (rangeError) when the mean wind at the cars'
   // speeds needs a yaw angle outside a car's table.
   AerodynamicLoadsOnCars(std::string name, const AerodynamicsConfig& config, const wind::WindField& wind, const Component& cars_component,
                          std::vector<vehicle::Car*> cars, std::vector<const AeroCoefficientTable*> tables, std::vector<double> lengths,
@@ -142,6 +172,8 @@ class AerodynamicLoadsOnCars final : public Coupling {
 
   std::size_t carCount() const { return cars_.size(); }
   const CarAeroLoad& load(std::size_t i) const { return loads_[i]; }
+  // Car i's line-load weights (empty for a rigid carbody).
+  const ModalLineWeights& modalWeights(std::size_t i) const { return modal_[i]; }
 
  private:
   AerodynamicsConfig config_;
@@ -153,6 +185,7 @@ class AerodynamicLoadsOnCars final : public Coupling {
   std::vector<int> slots_;  // each car's attached-load slot of this coupling
   double start_time_;
   std::vector<CarAeroLoad> loads_;
+  std::vector<ModalLineWeights> modal_;  // per car (a flexible carbody's)
   std::vector<double> filtered_;  // admittance: per car (w_x, w_y), and a flag row
   bool filter_started_ = false;
   double last_exchange_ = 0;
