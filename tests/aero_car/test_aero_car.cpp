@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "app/cwc_command.hpp"
 #include "app/runner.hpp"
@@ -15,10 +18,15 @@
 #include "coupling/aero_car/aero_coefficients.hpp"
 #include "coupling/aero_car/aero_loads_on_cars.hpp"
 #include "hstsim/core/error.hpp"
+#include "subsystems/vehicle/flexible_carbody.hpp"
 #include "subsystems/vehicle/running_indices.hpp"
+#include "subsystems/vehicle/vehicle.hpp"
+#include "support/cli_run.hpp"
 
 namespace fs = std::filesystem;
 using namespace hstsim;
+
+extern std::atomic<long> hstsim_test_allocations;  // tests/catenary/allocation_counter.cpp
 
 namespace {
 
@@ -370,4 +378,276 @@ TEST(AerodynamicLoads, AdmittanceFilterFollowsTheFirstOrderStepResponse) {
   EXPECT_LT(filtered.load(0).yaw, 0.7 * full);
   std::printf("[figure] admittance step response: filtered yaw within %.1e rad of the exponential; %.3f of the step after %.3f s (tau %.3f s)\n", worst,
               filtered.load(0).yaw / full, 0.2 - t1, L / std::hypot(V, U));
+}
+
+// ---- The line load on a flexible carbody's modes (coupling/aero_car README, "Flexible carbody").
+
+namespace {
+
+const fs::path kFlexCase = fs::path(HSTSIM_SOURCE_DIR) / "cases" / "crosswind" / "crosswind_flexible_car_350kmh.yaml";
+
+// The case's car, writable: the vehicle component of the simulation's scheduler.
+vehicle::Vehicle& vehicleOf(app::Simulation& sim) {
+  for (Component* c : sim.scheduler().components())
+    if (auto* v = dynamic_cast<vehicle::Vehicle*>(c)) return *v;
+  throw std::logic_error("the case has no vehicle");
+}
+
+int slotOf(const vehicle::Car& car, const std::string& owner) {
+  for (std::size_t s = 0; s < car.attachedSlotCount(); ++s)
+    if (car.attachedSlotName(static_cast<int>(s)) == owner) return static_cast<int>(s);
+  return -1;
+}
+
+vehicle::Vec3 cross(const vehicle::Vec3& a, const vehicle::Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+}  // namespace
+
+// Closed form: a synthetic modal file whose shapes on the line through R (top of rail, centre
+// line) are linear in x, Φ_y = α_y + β_y x, Φ_z = α_z + β_z x, Ψ_x = α_r + β_r x, given at points
+// off the line (displacements u_P = u_line + Ψ × (r_P − r_line), the beam kinematics the coupling
+// inverts), plus a point without rotations and one farther from the line at the same x, both
+// with shapes that are not the beam's (they must not be used). The interpolation is exact for a
+// linear shape, also in the extrapolated overhangs, so the weights equal the closed form
+// (1/L)∫_a^b (α + βx) dx = α + β (a + b)/2 to round-off (1e-13: ~10 terms of O(1)).
+TEST(AerodynamicLoads, ModalLineWeightsOfLinearShapesEqualTheClosedForm) {
+  const double h = 1.5;                            // CoG above the rail top
+  const double a = -12.5 - 0.2, b = 12.5 - 0.2;    // the car's length, CoG 0.2 m ahead of the middle
+  struct P {
+    std::string name;
+    vehicle::Vec3 r;  // car coordinates (z above the rail top)
+    bool beam;        // shape from the beam kinematics (else nonsense)
+    bool rotation;
+  };
+  const std::vector<P> pts = {{"end_rear", {-12.0, 0.4, 2.0}, true, true},  {"a", {-6.0, -1.0, 0.5}, true, true},
+                              {"near", {0.0, 0.0, 0.2}, true, true},        {"far", {0.0005, 1.5, 3.0}, false, true},
+                              {"norot", {3.0, 0.0, 0.0}, false, false},     {"c", {5.0, 0.7, 1.1}, true, true},
+                              {"end_front", {12.0, -0.3, 2.5}, true, true}};
+  const double coef[2][6] = {{0.1, 0.02, -0.6, 0.05, 0.01, -0.03}, {-0.2, 0.07, 0.3, -0.01, 0.9, 0.08}};  // α_y β_y α_z β_z α_r β_r
+  vehicle::FlexibleCarbodyConfig fc;
+  fc.name = "synthetic";
+  for (const P& p : pts) fc.points.push_back({p.name, {p.r[0], p.r[1], p.r[2]}, false});
+  for (int k = 0; k < 2; ++k) {
+    vehicle::CarbodyModeConfig m;
+    m.name = "mode_" + std::to_string(k);
+    for (const P& p : pts) {
+      const double* c = coef[k];
+      const double x = p.r[0];
+      const vehicle::Vec3 rot{c[4] + c[5] * x, 0.3, -0.2};  // ry, rz arbitrary: they do not move the line's y and z
+      const vehicle::Vec3 line{0.0, c[0] + c[1] * x, c[2] + c[3] * x};
+      const vehicle::Vec3 d = cross(rot, {0.0, p.r[1], p.r[2]});  // r_P − r_line = (0, y, z − 0)
+      vehicle::ModeShapeConfig s;
+      s.point = p.name;
+      s.displacement = p.beam ? std::vector<double>{line[0] + d[0], line[1] + d[1], line[2] + d[2]} : std::vector<double>{5.0, -7.0, 9.0};
+      if (p.rotation) s.rotation = p.beam ? std::vector<double>{rot[0], rot[1], rot[2]} : std::vector<double>{3.0, 1.0, 2.0};
+      m.shape.push_back(s);
+    }
+    fc.modes.push_back(m);
+  }
+  ASSERT_EQ(fc.consistencyError(), "");
+  const vehicle::FlexibleCarbody flex = vehicle::placeFlexibleCarbody(fc, h);
+  const coupling::ModalLineWeights w = coupling::modalLineWeights(flex, a, b, -h, "test");
+  const std::vector<int> stations{0, 1, 2, 5, 6};  // "far" (same x as "near", farther from the line) and "norot" left out
+  EXPECT_EQ(w.stations, stations);
+  ASSERT_EQ(w.weights.size(), 6u);
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 3; ++c) {
+      const double exact = coef[k][2 * c] + coef[k][2 * c + 1] * 0.5 * (a + b);
+      EXPECT_NEAR(w.weights[static_cast<std::size_t>(3 * k + c)], exact, 1e-13) << "mode " << k << " component " << c;
+    }
+  // Fewer than two points with rotations along the length: refused, naming the car.
+  try {
+    coupling::modalLineWeights(flex, 11.0, 20.0, -h, "vehicle/car_1");
+    ADD_FAILURE() << "one point along [11, 20] m must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("car vehicle/car_1: its flexible carbody's modal file has 1 point(s) with rotations"), std::string::npos) << e.what();
+  }
+}
+
+// The case's flexible CRH380A carbody under the crosswind (ramp off, t0): (i) the stations are the
+// modal file's points nearest the line through R at each x (listed); (ii) the weights equal an
+// independent quadrature — this test's own transfer to the line (u + Ψ × d), its own natural
+// cubic spline (the full linear system solved densely by Eigen, not the coupling's tridiagonal
+// sweep; linear beyond the end points) and composite Simpson on 100 000 panels: exact on panels
+// inside a spline piece, and on the 8 panels straddling a knot the error is ~|ΔS'''| h⁴ ≈ 1e-14:
+// tolerance 1e-10 (round-off of 1e5 terms); (iii) the coupling's modal slot holds
+// F_y W_y + F_z W_z + M_x W_x with the loads about R (q = 0 at t0: carbody axes = track axes) to
+// the same tolerance per unit load; (iv) the file's modes are a uniform free-free beam's, for which
+// the exact ∫Φ dx is 0 (mean-axis orthogonality with a uniform mass): the interpolated shape's
+// mean stays below 2 % of its mean |Φ| (the spline's error between the file's stations; a linear
+// interpolation gives 21 %).
+TEST(AerodynamicLoads, FlexibleCarbodyModalForcesEqualAnIndependentQuadratureOfTheLineLoad) {
+  const app::CaseConfig cfg = app::loadCase(kFlexCase, {"aerodynamics.ramp=0", "simulation.duration=0.01"});
+  app::Simulation sim(cfg, 1);
+  sim.initialize();
+  vehicle::Vehicle& veh = vehicleOf(sim);
+  vehicle::Car& car = veh.car(0);
+  const double t0 = cfg.simulation.start_time, L = cfg.vehicle->car.carbody_length;
+  std::vector<std::unique_ptr<coupling::AeroCoefficientTable>> tables;
+  auto aero = coupling::makeAerodynamicLoadsOnCars(*cfg.aerodynamics, *sim.windField(), veh, {&car}, {L}, t0, tables);
+  aero->exchange(t0);
+  const auto& d = car.model().description();
+  const vehicle::FlexibleCarbody& flex = *d.flexible;
+  const auto& body = d.bodies[static_cast<std::size_t>(d.carbody)];
+  const coupling::ModalLineWeights& w = aero->modalWeights(0);
+  std::vector<std::string> names;
+  for (int j : w.stations) names.push_back(flex.point_names[static_cast<std::size_t>(j)]);
+  const std::vector<std::string> expected{"end_damper_rear_left", "coupler_rear",         "lateral_damper_rear", "anti_roll_bar_rear",    "floor_centre",
+                                          "anti_roll_bar_front",  "lateral_damper_front", "coupler_front",       "end_damper_front_left"};
+  EXPECT_EQ(names, expected);
+  const int nm = flex.modeCount();
+  const double zl = -body.height, a = -0.5 * L - body.x0, b = 0.5 * L - body.x0;
+  const std::size_t ns = w.stations.size();
+  const int n = 100000;
+  std::vector<double> simpson(3 * static_cast<std::size_t>(nm)), mean_abs(simpson.size());
+  for (int k = 0; k < nm; ++k) {
+    std::vector<double> xs(ns);
+    std::vector<vehicle::Vec3> line(ns);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const auto j = static_cast<std::size_t>(w.stations[s]);
+      const vehicle::Vec3& p = flex.position[j];
+      const vehicle::Vec3& u = flex.displacement[j * static_cast<std::size_t>(nm) + static_cast<std::size_t>(k)];
+      const vehicle::Vec3& r = flex.rotation[j * static_cast<std::size_t>(nm) + static_cast<std::size_t>(k)];
+      const vehicle::Vec3 t = cross(r, {0.0, -p[1], zl - p[2]});
+      xs[s] = p[0];
+      line[s] = {u[1] + t[1], u[2] + t[2], r[0]};
+    }
+    for (int c = 0; c < 3; ++c) {
+      // Natural spline: M_0 = M_{n−1} = 0 and the interior continuity rows, solved as one system.
+      const auto N = static_cast<Eigen::Index>(ns);
+      Eigen::MatrixXd A = Eigen::MatrixXd::Zero(N, N);
+      Eigen::VectorXd rhs = Eigen::VectorXd::Zero(N);
+      A(0, 0) = A(N - 1, N - 1) = 1.0;
+      for (Eigen::Index i = 1; i + 1 < N; ++i) {
+        const double h0 = xs[static_cast<std::size_t>(i)] - xs[static_cast<std::size_t>(i - 1)], h1 = xs[static_cast<std::size_t>(i + 1)] - xs[static_cast<std::size_t>(i)];
+        A(i, i - 1) = h0, A(i, i) = 2 * (h0 + h1), A(i, i + 1) = h1;
+        rhs(i) = 6 * ((line[static_cast<std::size_t>(i + 1)][c] - line[static_cast<std::size_t>(i)][c]) / h1 -
+                      (line[static_cast<std::size_t>(i)][c] - line[static_cast<std::size_t>(i - 1)][c]) / h0);
+      }
+      const Eigen::VectorXd M = A.fullPivLu().solve(rhs);
+      auto piece = [&](std::size_t s, double x) {
+        const double h = xs[s + 1] - xs[s], t = (x - xs[s]) / h, u = 1 - t;
+        return u * line[s][c] + t * line[s + 1][c] + h * h / 6 * ((u * u * u - u) * M(static_cast<Eigen::Index>(s)) + (t * t * t - t) * M(static_cast<Eigen::Index>(s + 1)));
+      };
+      auto shape = [&](double x) {
+        const double e = 1e-6;  // the end slopes by a central difference of the end pieces' cubics (exact to ~e²·S''' ≈ 1e-13)
+        if (x < xs[0]) return line[0][c] + (x - xs[0]) * (piece(0, xs[0] + e) - piece(0, xs[0] - e)) / (2 * e);
+        if (x > xs[ns - 1]) return line[ns - 1][c] + (x - xs[ns - 1]) * (piece(ns - 2, xs[ns - 1] + e) - piece(ns - 2, xs[ns - 1] - e)) / (2 * e);
+        std::size_t s = 0;
+        while (s + 2 < ns && x > xs[s + 1]) ++s;
+        return piece(s, x);
+      };
+      const double hh = (b - a) / n;
+      double sum = shape(a) + shape(b), sum_abs = std::abs(shape(a)) + std::abs(shape(b));
+      for (int i = 1; i < n; ++i) {
+        const double v = shape(a + i * hh);
+        sum += (i % 2 ? 4.0 : 2.0) * v;
+        sum_abs += (i % 2 ? 4.0 : 2.0) * std::abs(v);
+      }
+      simpson[static_cast<std::size_t>(3 * k + c)] = sum * hh / 3.0 / (b - a);
+      mean_abs[static_cast<std::size_t>(3 * k + c)] = sum_abs * hh / 3.0 / (b - a);
+    }
+  }
+  for (std::size_t i = 0; i < simpson.size(); ++i) {
+    EXPECT_NEAR(w.weights[i], simpson[i], 1e-10) << i;
+    EXPECT_LE(std::abs(simpson[i]), 0.02 * mean_abs[i] + 1e-12) << i;  // + round-off for the components a mode does not have
+  }
+  // The exchange allocates nothing (per-step path): ten more exchanges, counted.
+  const long before = hstsim_test_allocations.load();
+  for (int i = 1; i <= 10; ++i) aero->exchange(t0 + 1e-3 * i);
+  EXPECT_EQ(hstsim_test_allocations.load() - before, 0) << "heap allocations in AerodynamicLoadsOnCars::exchange";
+  aero->exchange(t0);
+  const auto& R = aero->load(0).at_reference;
+  const int slot = slotOf(car, "aerodynamics");
+  ASSERT_GE(slot, 0);
+  const auto& modal = static_cast<const vehicle::Car&>(car).attachedModalLoad(slot);
+  ASSERT_EQ(modal.size(), static_cast<std::size_t>(nm));
+  const double scale = std::abs(R[1]) + std::abs(R[2]) + std::abs(R[3]);
+  EXPECT_GT(std::abs(R[1]), 1e4) << "20 m/s from the left at 350 km/h: a side force of tens of kN";
+  for (int k = 0; k < nm; ++k) {
+    const auto s = static_cast<std::size_t>(3 * k);
+    const double q = R[1] * simpson[s] + R[2] * simpson[s + 1] + R[3] * simpson[s + 2];
+    EXPECT_NEAR(modal[static_cast<std::size_t>(k)], q, 1e-10 * scale) << flex.mode_names[static_cast<std::size_t>(k)];
+    std::printf("[figure] %s: weights (W_y, W_z, W_roll) = (%.4e, %.4e, %.4e) 1/m, mean |shape| (%.4f, %.4f, %.4f); Q = %.3f N (F_y %.0f N, F_z %.0f N, M_x %.0f N m), quadrature %.3f N\n",
+                flex.mode_names[static_cast<std::size_t>(k)].c_str(), w.weights[s], w.weights[s + 1], w.weights[s + 2], mean_abs[s], mean_abs[s + 1], mean_abs[s + 2],
+                modal[static_cast<std::size_t>(k)], R[1], R[2], R[3], q);
+  }
+}
+
+// The rigid part is unchanged by the flexible carbody (mean-axis frame): at t0 under the same
+// crosswind, the accelerations of every rigid DOF of the flexible car equal the rigid car's (the
+// same case without the modal file) to 1e-12 relative (the same sums in the same order but for
+// the modal terms, which are zero at η = 0: round-off only); and the load moves each modal
+// coordinate by η̈_k = Q_k / m_k (the loaded minus the unloaded evaluation, η = η̇ = 0).
+TEST(AerodynamicLoads, FlexibleCarbodyKeepsTheRigidCarsAccelerationsAndLoadsTheModes) {
+  std::string text = hstsim::test::slurp(kFlexCase.string());
+  const std::string flex_lines = "    flexible_carbody:\n      include: ../library/carbody_crh380a_modes.yaml\n";
+  const std::size_t at = text.find(flex_lines);
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, flex_lines.size());
+  const std::string lib = (fs::path(HSTSIM_SOURCE_DIR) / "cases" / "library").string() + "/";
+  for (std::size_t p; (p = text.find("../library/")) != std::string::npos;) text.replace(p, 11, lib);
+  const fs::path rigid_file = scratch("crosswind_rigid_car.yaml");
+  std::ofstream(rigid_file) << text;
+  const std::vector<std::string> set{"aerodynamics.ramp=0", "simulation.duration=0.01"};
+  struct Run {
+    app::CaseConfig cfg;
+    std::unique_ptr<app::Simulation> sim;
+    std::unique_ptr<coupling::AerodynamicLoadsOnCars> aero;
+    std::vector<std::unique_ptr<coupling::AeroCoefficientTable>> tables;
+    std::vector<double> a;
+  };
+  auto run = [&](const fs::path& file) {
+    auto r = std::make_unique<Run>();
+    r->cfg = app::loadCase(file, set);
+    r->sim = std::make_unique<app::Simulation>(r->cfg, 1);
+    r->sim->initialize();
+    vehicle::Vehicle& veh = vehicleOf(*r->sim);
+    vehicle::Car& car = veh.car(0);
+    const double t0 = r->cfg.simulation.start_time;
+    r->aero = coupling::makeAerodynamicLoadsOnCars(*r->cfg.aerodynamics, *r->sim->windField(), veh, {&car}, {r->cfg.vehicle->car.carbody_length}, t0, r->tables);
+    r->aero->exchange(t0);
+    r->a.assign(static_cast<std::size_t>(car.model().dofCount()), 0.0);
+    std::vector<double> z(static_cast<std::size_t>(car.model().internalCount()) + 1);
+    car.evaluate(t0, car.q().data(), car.v().data(), car.internal().data(), nullptr, nullptr, r->a.data(), z.data());
+    return r;
+  };
+  const auto rigid = run(rigid_file);
+  const auto flexible = run(kFlexCase);
+  const vehicle::Car& rc = vehicleOf(*rigid->sim).car(0);
+  vehicle::Car& fcar = vehicleOf(*flexible->sim).car(0);
+  const int nb = rc.model().bodyCount();
+  ASSERT_EQ(fcar.model().bodyCount(), nb);
+  const int nm = fcar.model().modeCount();
+  ASSERT_EQ(nm, 3);
+  ASSERT_EQ(flexible->a.size(), rigid->a.size() + static_cast<std::size_t>(nm));
+  double worst = 0;
+  for (std::size_t k = 0; k < 6 * static_cast<std::size_t>(nb); ++k) {
+    const double ref = rigid->a[k];
+    worst = std::max(worst, std::abs(flexible->a[k] - ref) / (std::abs(ref) + 1e-3));
+    EXPECT_NEAR(flexible->a[k], ref, 1e-12 * (std::abs(ref) + 1e-3)) << "rigid DOF " << k;
+  }
+  // The load does reach the carbody's rigid DOFs (lateral, roll): the comparison is not of zeros.
+  const std::size_t cb = 6 * static_cast<std::size_t>(rc.model().description().carbody);
+  EXPECT_GT(std::abs(rigid->a[cb + 1]), 1e-3);
+  std::printf("[figure] flexible vs rigid carbody under the crosswind at t0: rigid-DOF accelerations differ by %.1e relative at most\n", worst);
+  // Unloaded: the aerodynamic slot emptied, the same evaluation.
+  const int slot = slotOf(fcar, "aerodynamics");
+  ASSERT_GE(slot, 0);
+  const std::vector<double> q(fcar.attachedModalLoad(slot).begin(), fcar.attachedModalLoad(slot).end());
+  for (auto& l : fcar.attachedLoad(slot)) l.fill(0.0);
+  for (double& m : fcar.attachedModalLoad(slot)) m = 0.0;
+  std::vector<double> a0(flexible->a.size()), z(static_cast<std::size_t>(fcar.model().internalCount()) + 1);
+  const double t0 = flexible->cfg.simulation.start_time;
+  fcar.evaluate(t0, fcar.q().data(), fcar.v().data(), fcar.internal().data(), nullptr, nullptr, a0.data(), z.data());
+  const auto& mm = fcar.model().description().flexible->modal_mass;
+  for (int k = 0; k < nm; ++k) {
+    const std::size_t i = 6 * static_cast<std::size_t>(nb) + static_cast<std::size_t>(k);
+    const double expected = q[static_cast<std::size_t>(k)] / mm[static_cast<std::size_t>(k)];
+    // Round-off of the unloaded modal balance (static suspension forces ~1e5 N · Φ ~ 1 over m_k ~ 1e4 kg: ~10 m/s², 1e-15 relative).
+    EXPECT_NEAR(flexible->a[i] - a0[i], expected, 1e-12) << k;
+    std::printf("[figure] mode %d: d(eta_dd) = %.6e, Q_k/m_k = %.6e\n", k, flexible->a[i] - a0[i], expected);
+  }
 }

@@ -879,12 +879,23 @@ TEST(Cli, AeroTableWithoutTheNeededYawRangeIsBadInput) {
   const Result a = runHstsim("cwc cases/vehicle_wind_short.yaml --speeds 97.2 --wind-angles 360 --method rigid --no-plot -o '" + dir.string() + "'");
   EXPECT_EQ(a.code, 1) << a.err;
   EXPECT_NE(a.err.find("[0, 360)"), std::string::npos) << a.err;
-  // A flexible carbody is refused (the air load's spread over the modal points is not known).
-  const Result f = runHstsim("run cases/vehicle_short_flexible.yaml -q -o '" + dir.string() +
-                             "' --set 'wind={mean: {speed: 25.0}}' --set 'aerodynamics={tables: {head: ../../../cases/library/aero/head_ballast.csv}}'");
-  EXPECT_EQ(f.code, 1) << f.err;
-  EXPECT_NE(f.err.find("has a flexible carbody"), std::string::npos) << f.err;
-  EXPECT_FALSE(fs::exists(dir / "results.h5"));
+}
+
+// Issue 16: the car with its flexible carbody under the crosswind
+// (cases/crosswind/crosswind_flexible_car_350kmh.yaml, shortened to 0.6 s with the load ramped in
+// over 0.3 s, so that the kill falls inside the ramp and the modes carry the line load): kill -9
+// at step 350 (between the checkpoints at 0.2 s and 0.4 s) and a restart give bitwise the same
+// results (the aerodynamic slot's modal loads are in the car's checkpoint).
+TEST(Cli, FlexibleCarbodyUnderCrosswindRestartsBitwiseAfterKill9) {
+  const std::string kase = "../../cases/crosswind/crosswind_flexible_car_350kmh.yaml";
+  const std::string set = " --set simulation.duration=0.6 --set checkpoint.interval=0.2 --set aerodynamics.ramp=0.3";
+  const fs::path ref = scratch("flex_wind_ref"), killed = scratch("flex_wind_kill");
+  const Result rr = runHstsim("run " + kase + set + " -q -o '" + ref.string() + "'");
+  ASSERT_EQ(rr.code, 0) << rr.err;
+  EXPECT_EQ(runHstsim("run " + kase + set + " -q -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
 }
 
 // Issue 16: a car under a mean crosswind with the admittance filter (its state in the
