@@ -676,6 +676,16 @@ struct CaseConfig {
     v.check(n == 0 || !tb.head.empty(), "aerodynamics.tables.head", "the lead car (or the car on its own) needs the head table");
     v.check(n < 2 || !tb.tail.empty(), "aerodynamics.tables.tail", "a train's last car needs the tail table");
     v.check(n < 3 || !tb.middle.empty(), "aerodynamics.tables.middle", "the cars between the lead and the last car need the middle table");
+    // A flexible carbody takes the air load as a line load over its length onto its modes
+    // (coupling/aero_car): the car type must give that length.
+    auto flexibleWithoutLength = [](const vehicle::CarTypeConfig& t) { return t.flexible_carbody.has_value() && !(t.carbody_length > 0); };
+    if (vehicle)
+      v.check(!flexibleWithoutLength(vehicle->car), "vehicle.car.carbody_length",
+              "the car has a flexible carbody under aerodynamic loads: the air load spreads over the carbody's length onto its modes, give carbody_length (m)");
+    if (multibody_train)
+      for (const auto& t : multibody_train->car_types)
+        v.check(!flexibleWithoutLength(t), "multibody_train.car_types",
+                "car type '" + t.name + "' has a flexible carbody under aerodynamic loads: the air load spreads over the carbody's length onto its modes, give its carbody_length (m)");
   }
 
   // Multibody cars (vehicle or multibody_train): the distance from the last car's rear wheelset
