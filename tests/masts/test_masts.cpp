@@ -15,6 +15,7 @@
 #include "coupling/catenary_deck/masts_on_deck.hpp"
 #include "subsystems/bridge/viaduct.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
+#include "masts/catenary_on_masts_run.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/core/state_archive.hpp"
 #include "hstsim/io/accelerogram_reader.hpp"
@@ -418,39 +419,11 @@ namespace {
 // contact through the production coupling; optionally the catenary's poles on masts standing on
 // a viaduct at rest under the whole catenary.
 std::vector<double> contactForces(const MastConfig* masts, double duration) {
-  pantograph::PantographConfig p = test::en50318TwoMass();
-  p.name = "pantograph";
-  p.x0 = 5.0;
-  p.speed = 83.33333333333333;
-  p.base_height = 4.0;
-  p.reference_height = 1.3;
-  p.integrator.method = IntegrationMethod::kSdirk;
-  p.integrator.max_step = 5e-4;
   catenary::Catenary cat("catenary", shortCatenary());
-  pantograph::Pantograph pan(p);
-  coupling::PantographCatenaryContact contact("contact", {}, cat, {&pan});
   bridge::ViaductConfig vc = threeSpans();
   vc.spans = {32, 32, 32, 32, 32, 32};  // 0..192 m: under every pole (0, 60, 120, 180 m)
-  bridge::Viaduct deck("bridge", vc);
-  coupling::MastsAssembly a;
-  Scheduler sch(settings());
-  contact.seatPantographs(0.0);
-  sch.add(pan);
-  if (masts) {
-    a = coupling::buildMastsOnDeck(*masts, cat, &deck);
-    sch.add(*a.masts);
-    sch.add(*a.coupling);
-  }
-  sch.add(cat);
-  sch.add(contact);
-  sch.initialize();
-  std::vector<double> f;
-  const long n = std::lround(duration / 1e-3);
-  for (long k = 0; k < n; ++k) {
-    sch.step();
-    f.push_back(contact.contactForces(0)[0]);
-  }
-  return f;
+  const bridge::Viaduct deck("bridge", vc);  // never advanced: at rest
+  return test::contactForcesOnMasts(cat, deck, nullptr, masts, 5.0, duration);
 }
 
 }  // namespace

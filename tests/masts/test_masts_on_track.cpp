@@ -15,6 +15,7 @@
 #include "catenary/catenary_cases.hpp"
 #include "coupling/catenary_deck/masts_on_deck.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
+#include "masts/catenary_on_masts_run.hpp"
 #include "hstsim/core/state_archive.hpp"
 #include "hstsim/io/accelerogram_reader.hpp"
 #include "pantograph/pantograph_cases.hpp"
@@ -170,42 +171,13 @@ namespace {
 // 0..384 m) with the reference pantograph at 300 km/h in contact; optionally its poles on masts
 // on the track structure's deck, which has no load on it (the deck stays at rest).
 std::vector<double> contactForces(const MastConfig* masts, double duration) {
-  pantograph::PantographConfig p = test::en50318TwoMass();
-  p.name = "pantograph";
-  p.x0 = 10.0;
-  p.speed = 83.33333333333333;
-  p.base_height = 4.0;
-  p.reference_height = 1.3;
-  p.integrator.method = IntegrationMethod::kSdirk;
-  p.integrator.max_step = 5e-4;
   catenary::CatenaryConfig cc = catenary::test::en50318_2002();
   cc.span_count = 3;
   cc.start = 5.0;
   catenary::Catenary cat("catenary", cc);
-  pantograph::Pantograph pan(p);
-  coupling::PantographCatenaryContact contact("contact", {}, cat, {&pan});
   const bridge::ViaductConfig vc = twelveSpans();
   track::TrackStructure deck("track_structure", slidingTrack(), &vc);
-  coupling::MastsAssembly a;
-  Scheduler sch(settings());
-  contact.seatPantographs(0.0);
-  sch.add(pan);
-  if (masts) {
-    sch.add(deck);
-    a = coupling::buildMastsOnDeck(*masts, cat, &deck);
-    sch.add(*a.masts);
-    sch.add(*a.coupling);
-  }
-  sch.add(cat);
-  sch.add(contact);
-  sch.initialize();
-  std::vector<double> f;
-  const long n = std::lround(duration / 1e-3);
-  for (long k = 0; k < n; ++k) {
-    sch.step();
-    f.push_back(contact.contactForces(0)[0]);
-  }
-  return f;
+  return test::contactForcesOnMasts(cat, deck, &deck, masts, 10.0, duration);
 }
 
 }  // namespace
