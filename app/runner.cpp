@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 
@@ -94,8 +95,12 @@ double peakMemoryMiB() {
 class Run {
  public:
   Run(const CaseConfig& cfg, std::string effective_yaml, fs::path dir, int threads, bool progress)
-      : cfg_(cfg), effective_(std::move(effective_yaml)), dir_(std::move(dir)), plan_(stepPlan(cfg)),
-        sim_(cfg, threads), progress_(cfg.simulation.start_time, cfg.simulation.duration, progress),
+      : Run(cfg, std::move(effective_yaml), std::move(dir), std::make_unique<Simulation>(cfg, threads), progress) {}
+  // With the simulation already built (a fresh run builds it before anything is written, to find
+  // model-level input errors first, and then runs that one instead of building it twice).
+  Run(const CaseConfig& cfg, std::string effective_yaml, fs::path dir, std::unique_ptr<Simulation> sim, bool progress)
+      : cfg_(cfg), effective_(std::move(effective_yaml)), dir_(std::move(dir)), plan_(stepPlan(cfg)), owned_(std::move(sim)),
+        sim_(*owned_), progress_(cfg.simulation.start_time, cfg.simulation.duration, progress),
         store_(checkpointDir(dir_), cfg.checkpoint.keep) {}
 
   int start() {
@@ -363,7 +368,8 @@ class Run {
   std::string effective_;
   fs::path dir_;
   StepPlan plan_;
-  Simulation sim_;
+  std::unique_ptr<Simulation> owned_;
+  Simulation& sim_;
   Progress progress_;
   io::CheckpointStore store_;
   std::unique_ptr<io::ResultsFile> results_;
@@ -454,12 +460,9 @@ int run(const RunOptions& o) {
   const CaseConfig cfg = loadCase(o.case_file, o.overrides);
   const std::string effective = io::writeConfig(cfg);
   const fs::path dir = o.output_dir.empty() ? fs::path("results") / cfg.info.name : o.output_dir;
-  {
-    // Model-level checks (e.g. bearings vs piers) throw InputError here. On the run's thread
-    // count: the probe builds what the run builds (e.g. the wheel-rail contact table, in
-    // parallel; the run then reads it from the table cache, coupling/wheel_rail/table_cache.hpp).
-    Simulation probe(cfg, resolveThreads(o.threads, cfg));
-  }
+  // Model-level checks (e.g. bearings vs piers) throw InputError while the simulation is built,
+  // before the folder is touched; the run then uses this simulation.
+  auto sim = std::make_unique<Simulation>(cfg, resolveThreads(o.threads, cfg));
   if (fs::exists(resultsPath(dir)) && !o.overwrite) {
     throw InputError(resultsPath(dir).string() + " exists: choose another folder with -o, add --overwrite, or continue it with 'hstsim restart " + dir.string() + "'");
   }
@@ -471,7 +474,7 @@ int run(const RunOptions& o) {
     fs::remove_all(checkpointDir(dir), ec);
   }
   writeFileAtomically(effectiveCasePath(dir), effective);
-  Run r(cfg, effective, dir, resolveThreads(o.threads, cfg), o.progress);
+  Run r(cfg, effective, dir, std::move(sim), o.progress);
   return r.start();
 }
 

@@ -70,6 +70,7 @@ void Rail::declareOutputs(OutputRecorder& out) {
                                 "Sum of the longitudinal fastener forces on the seats over each rail's supports (+x)", {"left", "right"}});
   row_.assign(2 * points_.size(), 0.0);
   forces_.resize(model_.supportCount());
+  support_w_.resize(static_cast<Index>(model_.supportCount()));
 }
 
 void Rail::recordOutputs(OutputRecorder& out) {
@@ -82,26 +83,26 @@ void Rail::recordOutputs(OutputRecorder& out) {
   out.record(series_w_, fill([](const RailPointMotion& p) { return p.vertical; }));
   out.record(series_v_, fill([](const RailPointMotion& p) { return p.lateral; }));
   out.record(series_phi_, fill([](const RailPointMotion& p) { return p.roll; }));
-  double fmax[2] = {0.0, 0.0};
-  for (int r = 0; r < 2; ++r)
-    for (std::size_t s = 0; s < model_.supportCount(); ++s) fmax[r] = std::max(fmax[r], -fastenerForce(r, s).vertical);
+  // Every support of a rail through the support sums (one FFT per field on evenly spaced
+  // supports), not support by support: O(n log n) instead of O(modes × supports) per row, which
+  // made the rails' outputs ≈ 10 % of the whole system's time loop (docs/performance.md).
+  double fmax[2] = {0.0, 0.0}, wmin[2] = {0.0, 0.0}, fx_max[2] = {0.0, 0.0}, fx_sum[2] = {0.0, 0.0};
+  for (int r = 0; r < 2; ++r) {
+    fastenerForces(r, forces_);
+    for (const FastenerForce& f : forces_) {
+      fmax[r] = std::max(fmax[r], -f.vertical);
+      fx_max[r] = std::max(fx_max[r], std::abs(f.longitudinal));
+      fx_sum[r] += f.longitudinal;
+    }
+    model_.supportSums(static_cast<int>(RailDirection::kVertical),
+                       displacement().data() + model_.dofOffset(r, RailDirection::kVertical), support_w_);
+    for (Index s = 0; s < support_w_.size(); ++s) wmin[r] = std::min(wmin[r], support_w_(s));
+  }
   out.record(series_fmax_, std::span<const double>(fmax, 2));
-  double wmin[2] = {0.0, 0.0};
-  for (int r = 0; r < 2; ++r)
-    for (std::size_t s = 0; s < model_.supportCount(); ++s)
-      wmin[r] = std::min(wmin[r], model_.supportDisplacement(r, RailDirection::kVertical, s, displacement()));
   out.record(series_wmin_, std::span<const double>(wmin, 2));
   const double x0 = model_.windowStart();
   out.record(series_start_, std::span<const double>(&x0, 1));
   out.record(series_u_, fill([](const RailPointMotion& p) { return p.longitudinal; }));
-  double fx_max[2] = {0.0, 0.0}, fx_sum[2] = {0.0, 0.0};
-  for (int r = 0; r < 2; ++r) {
-    fastenerForces(r, forces_);
-    for (const FastenerForce& f : forces_) {
-      fx_max[r] = std::max(fx_max[r], std::abs(f.longitudinal));
-      fx_sum[r] += f.longitudinal;
-    }
-  }
   out.record(series_fx_max_, std::span<const double>(fx_max, 2));
   out.record(series_fx_sum_, std::span<const double>(fx_sum, 2));
 }

@@ -78,6 +78,7 @@ class Rail final : public Component {
   int series_u_ = -1, series_fx_max_ = -1, series_fx_sum_ = -1;
   std::vector<double> row_;
   std::vector<FastenerForce> forces_;  // scratch of the outputs: all supports of one rail
+  Vector support_w_;                   // scratch of the outputs: a rail's vertical displacement at every support
 };
 
 }  // namespace hstsim::track
