@@ -292,6 +292,7 @@ class Run {
           break;
         }
       }
+      sch.synchronize();  // the run may end inside the interval of a component running beside
     } catch (const SolverError&) {
       // Keep every row computed so far; the last checkpoint is untouched.
       progress_.finish();
@@ -330,6 +331,13 @@ class Run {
       results_->setAttribute("time_exchange_" + n + "_s", sch.exchangeSeconds()[i]);
     }
     results_->setAttribute("components", names);
+    // Components that ran beside the others (Scheduler): their advance time above is the worker's.
+    std::string beside;
+    for (std::size_t i = 0; i < sch.components().size(); ++i)
+      if (sch.runsBeside(i)) beside += (beside.empty() ? "" : ",") + sch.components()[i]->name();
+    results_->setAttribute("components_beside", beside);
+    results_->setAttribute("beside_on_worker", sch.hasWorker() ? 1.0 : 0.0);
+    results_->setAttribute("time_waiting_for_beside_s", sch.besideWaitSeconds());
     if (const auto* f = sim_.fsiCoupling()) {
       // Implicit fluid-structure iterations (coupling/fsi): totals over this process's run.
       const auto& fs = f->statistics();

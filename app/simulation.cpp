@@ -1,5 +1,7 @@
 #include "app/simulation.hpp"
 
+#include <numeric>
+
 #include <omp.h>
 
 #include <algorithm>
@@ -47,9 +49,21 @@ SchedulerSettings schedulerSettings(const CaseConfig& c, int threads) {
   s.order = c.simulation.order;
   s.segment_steps = stepPlan(c).segment_steps;
   s.threads = threads;
+  // The run reads states at outputs and snapshots only (a component may run beside the others
+  // between them: Scheduler).
+  const StepPlan p = stepPlan(c);
+  s.observation_steps = p.output_every;
+  if (p.field_every > 0) s.observation_steps = std::gcd(s.observation_steps, std::gcd(p.field_every, p.field_first));
   return s;
 }
 }  // namespace
+
+Simulation::~Simulation() {
+  try {
+    scheduler_.synchronize();
+  } catch (...) {
+  }
+}
 
 Simulation::Simulation(const CaseConfig& config, int threads)
     : config_(config), scheduler_(schedulerSettings(config, threads)) {

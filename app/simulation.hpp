@@ -36,6 +36,8 @@ namespace hstsim::app {
 class Simulation {
  public:
   Simulation(const CaseConfig& config, int threads);
+  // Joins the scheduler's worker first: the components it advances go before the scheduler does.
+  ~Simulation();
 
   Scheduler& scheduler() { return scheduler_; }
   const Scheduler& scheduler() const { return scheduler_; }

@@ -161,6 +161,7 @@ class AerodynamicLoadsOnCars final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&cars_component_}; }
+  std::vector<const Component*> sources() const override { return {&cars_component_}; }
   void saveState(StateArchive& archive) const override;
   void loadState(const StateArchive& archive) override;
 

@@ -86,6 +86,12 @@ std::vector<const Component*> MastsOnDeck::targets() const {
   return t;
 }
 
+std::vector<const Component*> MastsOnDeck::sources() const {
+  std::vector<const Component*> s = targets();  // the masts' support motion, the sections' poles
+  if (const Component* deck = source_.component()) s.push_back(deck);
+  return s;
+}
+
 void MastsOnDeck::setPoles(catenary::Catenary& section, const std::vector<std::size_t>& poles) {
   for (std::size_t j = 0; j < poles.size(); ++j) section.setPoleBaseMotion(j, masts_.supportDisplacement(poles[j]), masts_.supportVelocity(poles[j]));
 }

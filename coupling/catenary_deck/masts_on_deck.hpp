@@ -25,6 +25,9 @@ class MastBaseSource {
   virtual ~MastBaseSource() = default;
   // The absolute base motion of every mast now (the source's newest state), one per chainage.
   virtual void sample(std::span<mast::MastBase> out) const = 0;
+  // The component whose state sample() reads (the deck), if any: the coupling's source. None for
+  // a prescribed motion.
+  virtual const Component* component() const { return nullptr; }
 };
 
 // The viaduct deck (a point rigidly attached to the cross-section at the mast's lateral offset and
@@ -37,6 +40,7 @@ class DeckMastBases final : public MastBaseSource {
  public:
   DeckMastBases(const bridge::DeckMotionSource* deck, const mast::MastConfig& config, std::vector<double> chainages);
   void sample(std::span<mast::MastBase> out) const override;
+  const Component* component() const override { return dynamic_cast<const Component*>(deck_); }
   bool onDeck(std::size_t i) const { return on_deck_[i]; }
 
  private:
@@ -66,6 +70,7 @@ class MastsOnDeck final : public Coupling {
   MastsOnDeck(std::string name, const MastBaseSource& source, mast::Masts& masts, catenary::SectionWindow& window, LinePoles poles);
   void exchange(double t) override;
   std::vector<const Component*> targets() const override;
+  std::vector<const Component*> sources() const override;
 
  private:
   void setPoles(catenary::Catenary& section, const std::vector<std::size_t>& poles);

@@ -92,6 +92,7 @@ class FluidStructureCoupling final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&structure_component_}; }
+  std::vector<const Component*> sources() const override { return {&structure_component_}; }
   void saveState(StateArchive& archive) const override;
   void loadState(const StateArchive& archive) override;
 

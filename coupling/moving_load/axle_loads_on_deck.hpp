@@ -16,6 +16,7 @@ class AxleLoadsOnDeck final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&deck_}; }
+  std::vector<const Component*> sources() const override { return {&train_}; }
   void saveState(StateArchive& archive) const override { predictor_.save(archive, "couplings/" + name()); }
   void loadState(const StateArchive& archive) override { predictor_.load(archive, "couplings/" + name()); }
 

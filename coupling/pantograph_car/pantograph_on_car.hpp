@@ -57,6 +57,7 @@ class PantographsOnCars final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override;
+  std::vector<const Component*> sources() const override { return targets(); }  // the carbodies and the bases
 
   std::size_t mountCount() const { return mounts_.size(); }
   // Mount i (in the order of the pantographs list): its pantograph, its car, the mount point

@@ -65,6 +65,7 @@ class PantographCatenaryContact final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override;
+  std::vector<const Component*> sources() const override { return targets(); }  // reads the strips and the wires
 
   // Puts every pantograph at rest against the wire's static equilibrium at t0: strips at the
   // wire height plus the penetration of their static contact force, frames in equilibrium,

@@ -77,8 +77,9 @@ void RailMotionUnderWheels::exchange(double t) {
   }
 }
 
-WheelForcesOnRails::WheelForcesOnRails(std::string name, int interval, const CarWheels& wheels, track::Rail& rails)
-    : Coupling(std::move(name), interval), wheels_(wheels), rails_(rails), head_(rails.model().config().section.head_height),
+WheelForcesOnRails::WheelForcesOnRails(std::string name, int interval, const CarWheels& wheels, const Component& cars_component,
+                                       track::Rail& rails)
+    : Coupling(std::move(name), interval), wheels_(wheels), cars_(cars_component), rails_(rails), head_(rails.model().config().section.head_height),
       loads_(wheels.wheelCount()) {
   rails_.reserveLoads(loads_.size());
 }

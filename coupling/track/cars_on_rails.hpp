@@ -54,6 +54,7 @@ class RailMotionUnderWheels final : public Coupling {
                         const track::Rail& rails);
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&cars_}; }
+  std::vector<const Component*> sources() const override { return {&cars_, &rails_}; }
 
  private:
   const CarWheels& wheels_;
@@ -66,13 +67,16 @@ class RailMotionUnderWheels final : public Coupling {
 
 class WheelForcesOnRails final : public Coupling {
  public:
-  WheelForcesOnRails(std::string name, int interval, const CarWheels& wheels, track::Rail& rails);
+  // cars_component: the Vehicle or MultibodyTrain that owns the cars (their contact forces are read).
+  WheelForcesOnRails(std::string name, int interval, const CarWheels& wheels, const Component& cars_component, track::Rail& rails);
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&rails_}; }
+  std::vector<const Component*> sources() const override { return {&cars_}; }
   const std::vector<track::RailLoad>& loads() const { return loads_; }
 
  private:
   const CarWheels& wheels_;
+  const Component& cars_;
   track::Rail& rails_;
   double head_;
   std::vector<track::RailLoad> loads_;

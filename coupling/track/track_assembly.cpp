@@ -86,7 +86,7 @@ TrackAssembly::TrackAssembly(const track::TrackConfig& c, const TrackAssemblyInp
     cars_component = in.cars_component;
     car_wheels = std::make_unique<CarWheels>(in.cars);
     rail_motion = std::make_unique<RailMotionUnderWheels>("rail_motion", 1, in.macro_step, *car_wheels, *cars_component, *rails);
-    wheel_forces = std::make_unique<WheelForcesOnRails>("wheel_forces", 1, *car_wheels, *rails);
+    wheel_forces = std::make_unique<WheelForcesOnRails>("wheel_forces", 1, *car_wheels, *cars_component, *rails);
     const CarWheels* w = car_wheels.get();
     last_axle = [w](double t) { return w->lastWheelset(t); };
   } else {

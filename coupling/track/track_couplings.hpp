@@ -34,6 +34,7 @@ class RailsOnTrackStructure final : public Coupling {
   // assembleFastenerLoads). The static preload iterates on it (track_statics.hpp).
   void transfer(double t, VectorCRef rail_q, VectorCRef rail_v, VectorCRef q, VectorCRef v);
   std::vector<const Component*> targets() const override { return {&rails_, &structure_}; }
+  std::vector<const Component*> sources() const override { return {&rails_, &structure_}; }
 
  private:
   track::Rail& rails_;
@@ -58,6 +59,7 @@ class TrackWindow final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&rails_, &structure_}; }
+  std::vector<const Component*> sources() const override { return {&rails_, &structure_}; }
   int shifts() const { return shifts_; }
 
  private:
@@ -75,6 +77,7 @@ class AxleLoadsOnRails final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&rails_}; }
+  std::vector<const Component*> sources() const override { return {&train_}; }
 
  private:
   const moving_loads::MovingLoadTrain& train_;
@@ -89,6 +92,7 @@ class SprungMassesOnRails final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&masses_, &rails_}; }
+  std::vector<const Component*> sources() const override { return {&masses_, &rails_}; }
 
  private:
   moving_loads::MovingSprungMasses& masses_;

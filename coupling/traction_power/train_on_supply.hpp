@@ -33,6 +33,7 @@ class TrainOnPowerSupply final : public Coupling {
 
   void exchange(double t) override;
   std::vector<const Component*> targets() const override { return {&train_, &supply_}; }
+  std::vector<const Component*> sources() const override { return {&train_, &supply_}; }
 
   // True when chainage s lies inside a neutral section.
   bool inNeutralSection(double s) const;

@@ -35,6 +35,7 @@ class Catenary final : public Component, public FieldSource {
   void initialize(double t0) override;
   void beginSegment(double t) override;
   void advance(double t, double h) override;
+  int advanceInterval() const override { return advance_interval_; }
   // Series (under name()/): steady_arm_uplift (contact wire at each steady arm, from the
   // static equilibrium, m), midspan_uplift (contact wire at each midspan, m),
   // dropper_force (every dropper, N), dropper_slack_count (-).

@@ -494,7 +494,6 @@ void TrackStructure::shiftWindow(double t, int slabs) {
     m.restingSlabState(j, q.tail(nf), v.tail(nf), q.segment(m.slabOffset(j), ns), v.segment(m.slabOffset(j), ns));
   }
   integrator_->reinit(t, q, v, integrator_->consistentAcceleration(t, q, v));
-  calls_ = 0;
 }
 
 const bridge::ViaductConfig& TrackStructure::deckConfig() const {
@@ -523,7 +522,6 @@ void TrackStructure::initialize(double t0) {
   model_->initialState(t0, q, v);
   model_->staticEquilibrium(t0, q);  // under the deck's mean wind, if it has one (the preload includes it too)
   integrator_->reinit(t0, q, v, integrator_->consistentAcceleration(t0, q, v));
-  calls_ = 0;
 }
 
 void TrackStructure::resetState(double t, const Vector& q, const Vector& v) {
@@ -531,17 +529,18 @@ void TrackStructure::resetState(double t, const Vector& q, const Vector& v) {
     throw std::invalid_argument("TrackStructure::resetState: state size differs from the model's " + std::to_string(model_->dofCount()));
   model_->assembleFastenerLoads();
   integrator_->reinit(t, q, v, integrator_->consistentAcceleration(t, q, v));
-  calls_ = 0;
 }
 
 void TrackStructure::beginSegment(double t) {
   integrator_->restart(t);
-  calls_ = 0;
 }
 
 void TrackStructure::advance(double t, double h) {
-  if (++calls_ < model_->config().substructure_interval) return;
-  calls_ = 0;
+  // Every substructure_interval macro steps, from its own time: the pending steps are counted from
+  // the integrator's time (as the catenary does), so a checkpoint holds the count and the
+  // scheduler may make the one call early (Component::advanceInterval).
+  const int every = model_->config().substructure_interval;
+  if (every > 1 && std::llround((t + h - integrator_->time()) / h) < every) return;
   model_->assembleFastenerLoads();  // the loads of this interval's exchange
   integrator_->advanceTo(t + h);
 }
@@ -613,7 +612,6 @@ void TrackStructure::loadState(const StateArchive& archive) {
     rebuild(c, spans);
   }
   integrator_->loadState(archive, name() + "/");
-  calls_ = 0;
 }
 
 }  // namespace hstsim::track

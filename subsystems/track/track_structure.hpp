@@ -162,6 +162,7 @@ class TrackStructure final : public Component, public bridge::DeckMotionSource {
   // Multirate: integrates only every substructure_interval calls, over that many macro steps
   // (the rails' coupling exchanges at the same rate, so its inputs are constant meanwhile).
   void advance(double t, double h) override;
+  int advanceInterval() const override { return model_->config().substructure_interval; }
   // Series (name/...): seat_vertical_displacement (most depressed seat, left/right),
   // mortar_pressure_max, mortar_vertical_force, foundation_vertical_reaction; on a viaduct
   // midspan_displacement and midspan_lateral_displacement per span of the configured viaduct
@@ -200,7 +201,6 @@ class TrackStructure final : public Component, public bridge::DeckMotionSource {
   bridge::DeckStateLoad* deck_load_ = nullptr;
   std::unique_ptr<TrackStructureModel> model_;
   std::unique_ptr<StructuralIntegrator> integrator_;
-  int calls_ = 0;
   int series_seat_ = -1, series_pressure_ = -1, series_mortar_ = -1, series_reaction_ = -1, series_midspan_ = -1, series_midspan_y_ = -1, series_spans_ = -1;
   std::vector<double> row_;
 };

@@ -35,6 +35,14 @@ class Component {
   // Advances the component's own state from t to t + h using only its current inputs.
   // Runs concurrently with other components under the Jacobi order: touch nothing else.
   virtual void advance(double t, double h) = 0;
+  // Macro steps one advance of the component covers (1: every step). n > 1: the component paces
+  // itself — it is called every macro step and integrates only at the last of each n, from its own
+  // time to t + h, with the inputs of the latest exchange. Under the Gauss–Seidel order on more
+  // than one thread the scheduler may then make that one call early, on a worker thread beside
+  // the other components' steps (Scheduler, "beside"), where it can show that nothing reads or
+  // writes the component in between. So such an advance must read nothing another component
+  // changes: only its own state, its inputs and constants (pure functions of time count).
+  virtual int advanceInterval() const { return 1; }
 
   virtual void declareOutputs(OutputRecorder& out) = 0;
   virtual void recordOutputs(OutputRecorder& out) = 0;
@@ -68,6 +76,9 @@ class Coupling {
   // Components whose inputs exchange() writes: under Gauss–Seidel the coupling runs just
   // before the first of them advances.
   virtual std::vector<const Component*> targets() const = 0;
+  // Components whose state exchange() reads. The scheduler runs a component beside the others
+  // only while no coupling reads or writes it, so every coupling must say what it reads.
+  virtual std::vector<const Component*> sources() const = 0;
 
   virtual void saveState(StateArchive& /*archive*/) const {}
   virtual void loadState(const StateArchive& /*archive*/) {}
@@ -101,12 +112,27 @@ struct SchedulerSettings {
   double macro_step = 1e-3;  // base macro step H, s
   SchedulerOrder order = SchedulerOrder::kGaussSeidel;
   std::int64_t segment_steps = 100;  // integrators restart every this many macro steps
-  int threads = 1;                   // OpenMP threads for the Jacobi order
+  int threads = 1;                   // threads: OpenMP threads for the Jacobi order; see Scheduler for Gauss–Seidel
+  // The run reads the components' states (outputs, snapshots) only at steps that are multiples of
+  // this: a component whose advance interval does not divide it never runs beside the others.
+  std::int64_t observation_steps = 1;
 };
 
+// "Beside" (Gauss–Seidel order): a component with advanceInterval() n > 1 (the track's slabs and
+// girders, the catenary) whose every coupling — reading or writing it — exchanges at multiples of
+// n, whose state the run observes at multiples of n only (outputs, snapshots; the segment too),
+// and that is no StopSource, makes its one advance per n steps at the end of step k (k a
+// multiple of n, every exchange of step k done): the same call with the same inputs it would
+// make at step k + n − 1, since nothing touches it in between. On one thread that call runs
+// there; on more it runs on a worker thread, joined at the end of step k + n − 1, while the main
+// thread runs the other components' steps k+1 … k+n−1. Both give the same bits, and the same as
+// the self-paced call of a component that does not qualify. With a worker, the main thread's
+// own parallel regions (the trains' partitions) get the threads it leaves
+// (omp_set_num_threads(threads − 1)).
 class Scheduler {
  public:
   explicit Scheduler(const SchedulerSettings& settings);
+  ~Scheduler();
 
   // Components advance in the order added (Gauss–Seidel order).
   void add(Component& c);
@@ -117,7 +143,7 @@ class Scheduler {
   // Restores every component and coupling from `archive` (written by save() at a segment
   // boundary) and begins the segment there.
   void restore(const StateArchive& archive);
-  void save(StateArchive& archive) const;
+  void save(StateArchive& archive);
 
   // One base macro step. Begins a new segment first when the step index is a multiple of
   // segment_steps.
@@ -130,13 +156,29 @@ class Scheduler {
   const SchedulerSettings& settings() const { return settings_; }
   const std::vector<Component*>& components() const { return components_; }
   // Gauss–Seidel order: wall time spent so far in each component's advance and in the
-  // exchanges run just before it (index as components()); zeros in Jacobi order.
+  // exchanges run just before it (index as components()); zeros in Jacobi order. A component
+  // running beside: its advances' time on the worker.
   const std::vector<double>& advanceSeconds() const { return advance_seconds_; }
   const std::vector<double>& exchangeSeconds() const { return exchange_seconds_; }
+  // Whether component i runs beside the others (decided in initialize()), whether on a worker
+  // thread, and the main thread's time spent waiting for the worker at the joins.
+  bool runsBeside(std::size_t i) const { return i < beside_.size() && beside_[i]; }
+  bool hasWorker() const { return worker_ != nullptr; }
+  double besideWaitSeconds() const { return beside_wait_seconds_; }
+  // Joins every advance still running on the worker (its state is then the one the one-thread
+  // run has at this step). The run calls it before it reads states off the observation grid —
+  // a checkpoint at a derailment, the statistics at the end; save() calls it too. A failure of
+  // such an advance is rethrown here.
+  void synchronize();
 
  private:
   void beginSegment();
   bool due(const Coupling& c) const { return step_ % c.interval() == 0; }
+  void decideBeside();
+  void stepGaussSeidel(double t, double h);
+  void joinBeside(std::size_t i);
+
+  class Worker;
 
   SchedulerSettings settings_;
   std::vector<Component*> components_;
@@ -145,6 +187,10 @@ class Scheduler {
   std::vector<std::vector<Coupling*>> before_;
   std::vector<double> advance_seconds_, exchange_seconds_;
   std::vector<std::exception_ptr> errors_;  // Jacobi: one slot per component for exceptions thrown in parallel
+  std::vector<bool> beside_;                // per component: runs beside (Gauss–Seidel, threads > 1)
+  std::vector<bool> in_flight_;             // per component: an advance running on the worker
+  double beside_wait_seconds_ = 0;
+  std::unique_ptr<Worker> worker_;
   std::int64_t step_ = 0;
   std::int64_t segment_started_ = -1;
   bool initialized_ = false;
