@@ -70,8 +70,11 @@ void RailMotionUnderWheels::exchange(double t) {
         const double dz = m.vertical_velocity + V * m.vertical_slope + roll_rate * e + gz.velocity;
         const double y = m.lateral - m.roll * head_ + gy.displacement;
         const double dy = m.lateral_velocity + V * m.lateral_slope - roll_rate * head_ + gy.velocity;
+        // The running surface's material velocity along the line, ∂(u − h·ψ)/∂t at the fixed
+        // chainage: the rail's part of the slip velocity (no convective V·∂/∂x, header).
+        const double dx = m.headLongitudinalVelocity(head_);
         // At the end of the step, where Zhai's step evaluates the car (see the header).
-        input[2 * w + static_cast<std::size_t>(r)] = {y + horizon_ * dy, z + horizon_ * dz, dy, dz};
+        input[2 * w + static_cast<std::size_t>(r)] = {y + horizon_ * dy, z + horizon_ * dz, dy, dz, dx};
       }
     }
   }

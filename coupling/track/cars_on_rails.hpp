@@ -11,12 +11,17 @@
 //      total rates ∂/∂t + V ∂/∂x, plus the ground motion under an earthquake (the rails are
 //      relative to the ground, the wheels need the absolute rail). Extrapolated to the end of the
 //      step with those rates: Zhai's explicit step evaluates the car's accelerations at the new
-//      state, t + H, and that is where the input is used.
+//      state, t + H, and that is where the input is used. And the running surface's longitudinal
+//      velocity u̇ − h·ψ̇ at the fixed chainage, the rail's part of the wheel's longitudinal slip:
+//      a creepage is the relative velocity of the two materials in contact, so the rate is the
+//      material one; the convective V·∂u_head/∂x (the strain the patch rolls over) cancels
+//      against the rolling contact's transport term (coupling/track/README.md derives it). The
+//      wheel's longitudinal force and the rail's longitudinal load then exchange the power
+//      F_x·(u̇ − h·ψ̇) on both sides.
 //  WheelForcesOnRails (after the cars, before the rails advance) — every wheel's contact force of
 //      the cars' new state, on the rail: vertical, lateral and longitudinal at the rail axis, the
 //      moment about it of both at the contact point (e·F_z − h·F_y) and the longitudinal force's
-//      moment about the lateral axis (h·F_x), as loads moving with the wheels. The car does not
-//      see the rail's axial motion at the contact (coupling/track/README.md: why it is left out).
+//      moment about the lateral axis (h·F_x), as loads moving with the wheels.
 // Both use the same point (x of the wheelset, e and h) for the kinematics and the loads, so the
 // exchanged power is consistent. Why this exchange is stable: coupling/track/README.md.
 #include <vector>

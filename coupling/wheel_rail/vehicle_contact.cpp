@@ -105,6 +105,7 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
   k.rollRate = m.roll_rate - (rl.vertical_velocity - rr.vertical_velocity) / (2.0 * b0);
   k.yawRate = m.yaw_rate;
   k.spinVelocity = m.spin;
+  k.railLongitudinalVelocity = {rl.longitudinal_velocity, rr.longitudinal_velocity};
   const WheelsetResult r = contact_.evaluateApproach(s, k, approach, config_.friction);
   out.force = r.force;
   out.moment = r.moment;
@@ -169,7 +170,7 @@ void LinearVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::W
     const double N = N0 + 1.5 * N0 / d0 * (approach - d0);
     const KalkerCoefficients kc = kalkerCoefficients(p0.a / p0.b, material_.poisson);
     const double Gab = material_.shear_modulus * p0.a * p0.b;
-    const double xi = V > 0 ? (V - sigma * b0 * m.yaw_rate - m.spin * r0 * (1.0 + sigma * lambda_ * y / r0)) / V : 0.0;
+    const double xi = V > 0 ? (V - sigma * b0 * m.yaw_rate - m.spin * r0 * (1.0 + sigma * lambda_ * y / r0) - m.rail[side].longitudinal_velocity) / V : 0.0;
     const double eta = V > 0 ? (vy + r0 * roll_rate) / V - m.yaw : 0.0;
     const double fx = -Gab * kc.c11 * xi, fy = -Gab * kc.c22 * eta;
     const double delta = delta0_ + sigma * eps_ * y;

@@ -233,6 +233,7 @@ WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetK
         p.tx = scale(1.0 / std::sqrt(dot(t, t)), t);
         p.ty = cross(p.n, p.tx);
         p.slipVelocity = add(vC, cross(omega, p.position));
+        p.slipVelocity[0] -= k.railLongitudinalVelocity[static_cast<std::size_t>(side)];  // relative to the rail's material
         if (V > 0.0)  // at standstill the creepages are undefined and the rolling-contact theories do not apply
           p.creepage = {dot(p.slipVelocity, p.tx) / V, dot(p.slipVelocity, p.ty) / V, dot(omega, p.n) / V};
       }

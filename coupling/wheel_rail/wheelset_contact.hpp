@@ -13,7 +13,8 @@
 //   t_x = x̂ − (x̂·n) n, normalised (= x̂ here, since n has no x component)
 //   t_y = n × t_x = (0, cosδ, σ sinδ): "lateral", towards +Y (left) on both wheels.
 //
-// Creepages (of the wheel relative to the rail, rail at rest), exactly from the rigid-body motion
+// Creepages (of the wheel relative to the rail; the rail at rest but for its longitudinal
+// material velocity WheelsetKinematics::railLongitudinalVelocity), exactly from the rigid-body motion
 // of the parametrisation P = C + Rx(φ) Rz(ψ) p of contact_geometry.hpp:
 //   v = v_C + ω × (P − C),  v_C = (V, ẏ, ż),  ω = φ̇ x̂ + ψ̇ Rx(φ)Ẑ + Ω a,  a = Rx(φ)Rz(ψ)ŷ
 //   ξ = v·t_x / V,  η = v·t_y / V,  φ_spin = ω·n / V  [1/m].
@@ -104,6 +105,10 @@ struct WheelsetKinematics {
   // Ω about the axle, rad/s, + rolling forward. Negative (the default) means V/r0, r0 the
   // nominal radius of TrackWheelsetGeometry (a locked wheel is Ω = 0).
   double spinVelocity = -1.0;
+  // Velocity of each rail's material along the line at its wheel's contact (+ forward, m/s; a
+  // flexible rail's running surface): the rail's part of the slip velocity, so the longitudinal
+  // creepage is ((wheel material velocity) − this)·t_x / V. 0: the rail at rest (rigid track).
+  std::array<double, 2> railLongitudinalVelocity{};
 };
 
 struct PointResult {

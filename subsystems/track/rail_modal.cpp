@@ -490,6 +490,14 @@ RailPointMotion RailModal::railMotion(int rail, double x, VectorCRef q, VectorCR
   const double pi = std::numbers::pi;
   const double theta = pi * (x - x0_) / L_;
   double disp[kRailDirections], vel[kRailDirections], slope[kRailDirections];
+  {  // ψ = Σ p_k cos((k+1)θ), the vertical rotation (same harmonics as w)
+    const Index o = dofOffset(rail, RailDirection::kVertical, true);
+    Harmonics hk(theta);
+    for (int k = 0; k < n_[0]; ++k, hk.next()) {
+      m.vertical_rotation += q(o + k) * hk.c;
+      m.vertical_rotation_velocity += v(o + k) * hk.c;
+    }
+  }
   for (int d = 0; d < kRailDirections; ++d) {
     const Index o = dofOffset(rail, static_cast<RailDirection>(d));
     double u = 0, du = 0, sl = 0;
@@ -552,6 +560,16 @@ void RailModal::railMotionBoth(double x, VectorCRef q, VectorCRef v, RailPointMo
       }
     }
   }
+  // ψ, as railMotion sums it.
+  for (int r = 0; r < 2; ++r) {
+    const double* pq = q.data() + dofOffset(r, RailDirection::kVertical, true);
+    const double* pv = v.data() + dofOffset(r, RailDirection::kVertical, true);
+    Harmonics hp(pi * (x - x0_) / L_);
+    for (int k = 0; k < n_[0]; ++k, hp.next()) {
+      out[r].vertical_rotation += pq[k] * hp.c;
+      out[r].vertical_rotation_velocity += pv[k] * hp.c;
+    }
+  }
   // The axial cosines from k = 0, as railMotion sums them.
   Harmonics ha(pi * (x - x0_) / L_, true);
   for (int k = 0; k < n_[3]; ++k, ha.next())
@@ -581,12 +599,13 @@ void RailModal::railMotionAt(std::span<const double> xs, VectorCRef q, VectorCRe
     if (xs[i] > x0_ && xs[i] < x0_ + L_) pts_index_.push_back(static_cast<int>(i));
   const std::size_t P = pts_index_.size();
   if (P == 0) return;
-  if (pts_.size() < 10 * P) pts_.resize(10 * P);
+  if (pts_.size() < 14 * P) pts_.resize(14 * P);
   double* c1 = pts_.data();
   double* s1 = c1 + P;
   double* c = s1 + P;
   double* s = c + P;
   double* acc = s + P;  // u, du, slope of the left rail, then of the right one
+  double* rot = acc + 6 * P;  // ψ, ψ̇ of the left rail, then of the right one (vertical, !vertical_only)
   const int directions = vertical_only ? 1 : kRailDirections;
   for (int d = 0; d < directions; ++d) {
     const bool axial = d == 3;  // cos(kθ) from k = 0, slope −Σ k q_k sin(kθ)
@@ -623,10 +642,23 @@ void RailModal::railMotionAt(std::span<const double> xs, VectorCRef q, VectorCRe
         c[p] = cn;
       }
     }
+    const bool psi = d == 0 && !vertical_only;
+    if (psi) std::fill(rot, rot + 4 * P, 0.0);
+    const double* pq0 = q.data() + dofOffset(0, RailDirection::kVertical, true);
+    const double* pv0 = v.data() + dofOffset(0, RailDirection::kVertical, true);
+    const double* pq1 = q.data() + dofOffset(1, RailDirection::kVertical, true);
+    const double* pv1 = v.data() + dofOffset(1, RailDirection::kVertical, true);
     for (int k = 0; !axial && k < n_[d]; ++k) {
       // The same products as railMotion's q(o + k) * (k + 1) * c, left to right.
       const double a0 = q0[k], b0 = v0[k], a0k = q0[k] * (k + 1);
       const double a1 = q1[k], b1 = v1[k], a1k = q1[k] * (k + 1);
+      if (psi)
+        for (std::size_t p = 0; p < P; ++p) {
+          rot[p] += pq0[k] * c[p];
+          rot[P + p] += pv0[k] * c[p];
+          rot[2 * P + p] += pq1[k] * c[p];
+          rot[3 * P + p] += pv1[k] * c[p];
+        }
       for (std::size_t p = 0; p < P; ++p) {
         u0[p] += a0 * s[p];
         du0[p] += b0 * s[p];
@@ -644,7 +676,10 @@ void RailModal::railMotionAt(std::span<const double> xs, VectorCRef q, VectorCRe
       const double u[2] = {u0[p], u1[p]}, du[2] = {du0[p], du1[p]}, sl[2] = {sl0[p] * pi / L_, sl1[p] * pi / L_};
       for (int r = 0; r < 2; ++r) {
         RailPointMotion& m = out[2 * i + static_cast<std::size_t>(r)];
-        if (d == 0) m.vertical = u[r], m.vertical_velocity = du[r], m.vertical_slope = sl[r];
+        if (d == 0) {
+          m.vertical = u[r], m.vertical_velocity = du[r], m.vertical_slope = sl[r];
+          if (psi) m.vertical_rotation = rot[2 * r * P + p], m.vertical_rotation_velocity = rot[(2 * r + 1) * P + p];
+        }
         else if (d == 1) m.lateral = u[r], m.lateral_velocity = du[r], m.lateral_slope = sl[r];
         else if (d == 2) m.roll = u[r], m.roll_velocity = du[r], m.roll_slope = sl[r];
         else m.longitudinal = u[r], m.longitudinal_velocity = du[r], m.longitudinal_slope = sl[r];

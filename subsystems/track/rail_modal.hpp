@@ -79,12 +79,19 @@ struct RailLoad {
 };
 
 // Rail motion at a chainage: displacement, velocity and slope d/dx of w, v and φ, and of the
-// axis' longitudinal displacement u (its slope is the axial strain).
+// axis' longitudinal displacement u (its slope is the axial strain); the vertical bending
+// rotation ψ (the Timoshenko field, ≈ ∂w/∂x) and its rate, so that a point at height h above the
+// axis moves along the line by u − h·ψ (headLongitudinalVelocity: the running surface's).
 struct RailPointMotion {
   double vertical = 0, lateral = 0, roll = 0;                            // m, m, rad
   double vertical_velocity = 0, lateral_velocity = 0, roll_velocity = 0;  // m/s, m/s, rad/s
   double vertical_slope = 0, lateral_slope = 0, roll_slope = 0;           // -, -, rad/m
   double longitudinal = 0, longitudinal_velocity = 0, longitudinal_slope = 0;  // m, m/s, -
+  double vertical_rotation = 0, vertical_rotation_velocity = 0;              // rad, rad/s
+
+  // ∂/∂t (u − h·ψ) at the fixed chainage: the material velocity of the rail at height h, the
+  // work conjugate of a longitudinal force there (RailLoad: F_x on u, −h·F_x on ψ).
+  double headLongitudinalVelocity(double h) const { return longitudinal_velocity - h * vertical_rotation_velocity; }
 };
 
 // Motion of a fastener's base (the slab, or the ground): zero = rigid ground.

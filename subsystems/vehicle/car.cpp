@@ -245,6 +245,9 @@ void Car::saveState(StateArchive& a, const std::string& p) const {
   std::vector<double> rails;
   for (const auto& r : rail_input_) rails.insert(rails.end(), {r.lateral, r.vertical, r.lateral_velocity, r.vertical_velocity});
   a.putReals(p + "rail_input", rails);
+  std::vector<double> longitudinal;
+  for (const auto& r : rail_input_) longitudinal.push_back(r.longitudinal_velocity);
+  a.putReals(p + "rail_input_longitudinal", longitudinal);
   std::vector<double> loads;
   for (const auto& l : external_) loads.insert(loads.end(), l.begin(), l.end());
   a.putReals(p + "external_load", loads);
@@ -273,6 +276,11 @@ void Car::loadState(const StateArchive& a, const std::string& p) {
   const auto& rails = a.reals(p + "rail_input", static_cast<std::int64_t>(4 * rail_input_.size()));
   for (std::size_t i = 0; i < rail_input_.size(); ++i)
     rail_input_[i] = {rails[4 * i], rails[4 * i + 1], rails[4 * i + 2], rails[4 * i + 3]};
+  // Checkpoints written before the rails' longitudinal velocity reached the cars have none: zero.
+  if (a.has(p + "rail_input_longitudinal")) {
+    const auto& lon = a.reals(p + "rail_input_longitudinal", static_cast<std::int64_t>(rail_input_.size()));
+    for (std::size_t i = 0; i < rail_input_.size(); ++i) rail_input_[i].longitudinal_velocity = lon[i];
+  }
   const auto& loads = a.reals(p + "external_load", static_cast<std::int64_t>(6 * external_.size()));
   for (std::size_t i = 0; i < external_.size(); ++i)
     for (std::size_t k = 0; k < 6; ++k) external_[i][k] = loads[6 * i + k];

@@ -421,6 +421,7 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
         const RailMotion& in = rail_input[2 * w + side];
         m.rail[side].lateral += in.lateral, m.rail[side].vertical += in.vertical;
         m.rail[side].lateral_velocity += in.lateral_velocity, m.rail[side].vertical_velocity += in.vertical_velocity;
+        m.rail[side].longitudinal_velocity += in.longitudinal_velocity;
       }
     contact_.evaluate(m, ws.contact[w]);
   }

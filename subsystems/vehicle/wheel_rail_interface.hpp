@@ -18,12 +18,16 @@ using Vec3 = std::array<double, 3>;
 
 // Motion of one rail under a wheel, in the wheelset's track frame: what the track gives the
 // wheel. Rigid track with irregularities: the irregularity and its rate V·d/ds; a flexible track
-// adds its rail deflection and velocity (the later track coupling writes it).
+// adds its rail deflection and velocity (coupling/track/cars_on_rails writes it).
+// longitudinal_velocity is the rail material's velocity along the line at the contact (the
+// running surface's, u̇ − h·ψ̇ of the flexible rail, at the fixed chainage): it enters the
+// longitudinal creepage as the rail's part of the slip velocity (zero on rigid track).
 struct RailMotion {
   double lateral = 0;            // m, + left
   double vertical = 0;           // m, + up
   double lateral_velocity = 0;   // m/s
   double vertical_velocity = 0;  // m/s
+  double longitudinal_velocity = 0;  // m/s, + forward
 };
 
 // Wheelset pose and rates relative to its track frame (small angles).

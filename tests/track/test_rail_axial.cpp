@@ -155,6 +155,51 @@ TEST(RailAxial, EccentricForceBendsTheRailAsAMomentOnAWinklerBeam) {
   EXPECT_LT(std::abs(at), 1e-2 * std::abs(closed(xp)));
 }
 
+// The running surface's longitudinal velocity the cars get (RailPointMotion::
+// headLongitudinalVelocity, u̇ − h·ψ̇ at the fixed chainage) is the work conjugate of the
+// longitudinal wheel load on the rails (F_x on the axial cosines, −h·F_x on the ψ cosines): for
+// any rail state, the power of the modal load, fᵀv, equals F_x·u̇_head at the load point. Same
+// sums, so to round-off: 1e-12 of the sum of the magnitudes of the terms. And the batched and
+// two-rail evaluations give railMotion's ψ and ψ̇ bitwise (the wheel couplings use them).
+TEST(RailAxial, HeadLongitudinalVelocityIsTheWorkConjugateOfTheLongitudinalLoad) {
+  RailConfig c;
+  c.window_length = 40 * 0.65;
+  c.fastener_coupling = FastenerCoupling::kSums;
+  c.modes.max_frequency_vertical = 2000.0;
+  c.modes.max_frequency_lateral = c.modes.max_frequency_torsion = 500.0;
+  RailModal model(c);
+  const double h = c.section.head_height, Fx = 7.0e3;
+  // A smooth random-looking state: every modal coordinate and rate non-zero.
+  Vector q(model.dofCount()), v(model.dofCount());
+  for (Index i = 0; i < model.dofCount(); ++i) {
+    q(i) = 1e-5 * std::sin(0.7 * static_cast<double>(i) + 0.3);
+    v(i) = 1e-3 * std::cos(1.3 * static_cast<double>(i) + 0.1);
+  }
+  for (const double x : {3.17, 12.995, 20.4}) {
+    for (int r = 0; r < 2; ++r) {
+      const RailLoad load{r, x, 0.0, 0.0, 0.0, 0.0, 0.0, Fx, h * Fx};
+      model.setLoads(std::span(&load, 1));
+      Vector f = Vector::Zero(model.dofCount());
+      model.inputLoad(0.0, f);
+      const double modal = f.dot(v), scale = f.cwiseAbs().dot(v.cwiseAbs());
+      const RailPointMotion m = model.railMotion(r, x, q, v);
+      const double point = Fx * m.headLongitudinalVelocity(h);
+      EXPECT_NEAR(modal, point, 1e-12 * scale) << "x " << x << " rail " << r;
+      if (x == 12.995) std::printf("rail %d at %.3f m: modal load power %.12e W, F_x u_head_dot %.12e W (u_dot %.4e, h psi_dot %.4e m/s)\n", r, x,
+                                   modal, point, m.longitudinal_velocity, h * m.vertical_rotation_velocity);
+      RailPointMotion both[2];
+      model.railMotionBoth(x, q, v, both);
+      std::vector<RailPointMotion> at(2);
+      const double xs[1] = {x};
+      model.railMotionAt(xs, q, v, at);
+      EXPECT_EQ(both[r].vertical_rotation, m.vertical_rotation);
+      EXPECT_EQ(both[r].vertical_rotation_velocity, m.vertical_rotation_velocity);
+      EXPECT_EQ(at[static_cast<std::size_t>(r)].vertical_rotation, m.vertical_rotation);
+      EXPECT_EQ(at[static_cast<std::size_t>(r)].vertical_rotation_velocity, m.vertical_rotation_velocity);
+    }
+  }
+}
+
 // The mode groups stay exact with the axial family: its fasteners couple an axial wave number
 // only to its axial aliases (no explicit remainder), and a step of the groups equals the
 // implicit rails with the fasteners in the matrix under a moving longitudinal load with its

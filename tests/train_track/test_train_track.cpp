@@ -246,6 +246,118 @@ TEST(TrainTrack, HalvingTheExchangeIntervalChangesThePeaksByLessThanOnePercent) 
   EXPECT_NEAR(h.slab, h2.slab, 0.01 * h2.slab);
 }
 
+namespace {
+
+// For the before/after figure: a coupling, added after RailMotionUnderWheels, that takes the
+// rails' longitudinal velocity out of the cars' rail input again before they advance (the cars
+// as they were before it was handed to them).
+class DropLongitudinalRailVelocity final : public Coupling {
+ public:
+  explicit DropLongitudinalRailVelocity(train::MultibodyTrain& t) : Coupling("drop_longitudinal", 1), train_(t) {}
+  void exchange(double) override {
+    for (std::size_t c = 0; c < train_.carCount(); ++c)
+      for (auto& r : train_.car(c).railInput()) r.longitudinal_velocity = 0.0;
+  }
+  std::vector<const Component*> targets() const override { return {&train_}; }
+
+ private:
+  train::MultibodyTrain& train_;
+};
+
+struct LongitudinalRun {
+  double W_car = 0, W_rail = 0;   // J: Σ F_x u̇_head H with the car's input / the rail's trapezoid
+  double F_max = 0, F_rms = 0;    // N, the wheels' longitudinal contact force on the rails
+  double u_max = 0;               // m/s, largest |u̇_head| at a wheel
+  double input_vs_rail = 0;       // m/s, the car's input against the rail's own value
+};
+
+LongitudinalRun longitudinalRun(bool feed) {
+  const app::CaseConfig cfg = app::loadCase(kCase, {});
+  app::Simulation sim(cfg, 1);
+  train::MultibodyTrain& train = const_cast<train::MultibodyTrain&>(*sim.multibodyTrain());
+  DropLongitudinalRailVelocity drop(train);
+  if (!feed) sim.scheduler().add(drop);
+  sim.initialize();
+  const coupling::TrackAssembly& track = *sim.track();
+  const double H = cfg.simulation.macro_step, h = track.rails->model().config().section.head_height;
+  const std::vector<track::RailLoad>& loads = track.wheel_forces->loads();
+  const std::size_t n = loads.size();
+  std::vector<double> start(n), end(n);
+  auto headVelocity = [&](std::vector<double>& out, double t) {
+    for (std::size_t k = 0; k < n; ++k)
+      out[k] = track.rails->railMotion(loads[k].rail, loads[k].positionAt(t)).headLongitudinalVelocity(h);
+  };
+  LongitudinalRun r;
+  long samples = 0;
+  headVelocity(start, sim.scheduler().time());
+  const auto steps = static_cast<long>(std::lround(cfg.simulation.duration / H));
+  for (long s = 0; s < steps; ++s) {
+    sim.scheduler().step();
+    headVelocity(end, sim.scheduler().time());
+    std::size_t k = 0;
+    for (std::size_t c = 0; c < train.carCount(); ++c) {
+      vehicle::Car& car = train.car(c);
+      const auto input = car.railInput();
+      for (std::size_t i = 0; i < input.size(); ++i, ++k) {
+        const double F = loads[k].longitudinal;  // on the rail, = −(force on the wheel)
+        EXPECT_EQ(F, -car.workspace().contact[i / 2].wheel[i % 2].force[0]);
+        const double u_in = input[i].longitudinal_velocity;
+        if (feed) r.input_vs_rail = std::max(r.input_vs_rail, std::abs(u_in - start[k]));
+        r.W_car += F * u_in * H;
+        r.W_rail += F * 0.5 * (start[k] + end[k]) * H;
+        r.F_max = std::max(r.F_max, std::abs(F));
+        r.F_rms += F * F;
+        r.u_max = std::max(r.u_max, std::abs(start[k]));
+        ++samples;
+      }
+    }
+    std::swap(start, end);
+  }
+  r.F_rms = std::sqrt(r.F_rms / static_cast<double>(samples));
+  return r;
+}
+
+}  // namespace
+
+// The wheels' longitudinal power (coupling/track/cars_on_rails): every wheel's longitudinal
+// contact force does the work F_x·u̇_head on the rail, u̇_head = u̇ − h·ψ̇ the running surface's
+// material velocity, and the car now takes the same velocity into its creepage, so the power the
+// car's contact hands the rail is the power the rail receives. Car side: Σ F_x·u̇_head with the
+// u̇_head each car was given for the step (its rail input) and the force of its new state; rail
+// side: the work of the moving longitudinal loads (F_x with h·F_x, whose modal power is F_x·u̇_head
+// exactly: RailAxial.HeadLongitudinalVelocityIsTheWorkConjugate…) over the rails' step, by the
+// trapezoidal rule on the rails' own states at both ends of each step. The car is handed the
+// rail's head velocity at the step's start, so the two differ by the exchange's half-step lag,
+// ½H Σ F_x (u̇_head,n+1 − u̇_head,n), first order in H. Without the feed (the cars as before) the
+// car side has no such term at all: the rail's work is not taken from any car.
+// Run: the two-car case's 0.15 s with the irregularities (the longitudinal creep forces of the
+// free-rolling wheelsets: curving on the irregular line, spin creep, and the rails' own
+// longitudinal motion now in the creepage). The multibody cars brake through their carbodies
+// (subsystems/train), not through the wheels, so no braking torque reaches the contact here.
+TEST(TrainTrack, WheelsAndRailsExchangeTheSameLongitudinalPower) {
+  const LongitudinalRun with = longitudinalRun(true), without = longitudinalRun(false);
+  const double V = 97.2222222222222;
+  for (const auto* r : {&with, &without})
+    std::printf("longitudinal power over 0.15 s %s the rails' velocity in the creepage: car side %.6e J, rail side %.6e J (difference %.3e J); "
+                "|F_x| largest %.1f N, rms %.1f N; largest |u_head_dot| %.3e m/s (creepage %.2e)\n",
+                r == &with ? "with" : "without", r->W_car, r->W_rail, r->W_rail - r->W_car, r->F_max, r->F_rms, r->u_max, r->u_max / V);
+  std::printf("the car's input against the rail's own head velocity: %.1e m/s\n", with.input_vs_rail);
+  // The car was handed the rail's own head velocity at the step's start (no ground motion here):
+  // the same sums but for the wheelset chainage's rounding (x_ref + V(t − t_ref) against the
+  // car's chainage + offset).
+  EXPECT_LT(with.input_vs_rail, 1e-12 * std::max(with.u_max, 1e-6));
+  // The rail's longitudinal motion reaches the wheels (the run is not trivially zero).
+  EXPECT_GT(with.u_max, 1e-4);
+  EXPECT_GT(std::abs(with.W_rail), 0.0);
+  // The lag is small against the work exchanged: measured 0.30 % (−2.0e-3 of −0.691 J) at
+  // H = 0.1 ms; bound 1 %. (The lag is first order in H; the bound is the exchange-convergence
+  // test's 1 % for the other exchanged quantities, not derived from this run.)
+  EXPECT_LT(std::abs(with.W_rail - with.W_car), 0.01 * std::abs(with.W_rail));
+  // Without the feed the car side is zero: the rails' work came from nowhere.
+  EXPECT_EQ(without.W_car, 0.0);
+  EXPECT_GT(std::abs(without.W_rail), 0.0);
+}
+
 // An embankment → viaduct transition (track.foundation: transition): the slabs before the
 // abutment rest on base plates on the subgrade, the others on the girders.
 //  - In the static state the subgrade and the bearings together carry the wheel loads (1e-4, as
