@@ -312,7 +312,8 @@ void ViaductModel::assemble() {
     }
     bearings_.push_back({gn.p.x(), gn.dof[kUz], sup(kUz), gnd(kUz), b.rigid ? 0.0 : 2 * b.vertical_stiffness,
                          b.rigid ? 0.0 : 2 * b.vertical_damping, gn.dof[kUy], sup(kUy), gnd(kUy),
-                         b.rigid ? 0.0 : 2 * b.lateral_stiffness, b.rigid ? 0.0 : 2 * b.lateral_damping});
+                         b.rigid ? 0.0 : 2 * b.lateral_stiffness, b.rigid ? 0.0 : 2 * b.lateral_damping, gn.dof[kUx], sup(kUx),
+                         b.rigid || !e.fixed ? 0.0 : 2 * b.longitudinal_stiffness, e.fixed, e.support});
   }
   const SparseMatrix k_ext = K.build(), m_ext = M.build(), cb_ext = Cb.build();
   K_ = k_ext.topLeftCorner(nf, nf);
@@ -591,6 +592,12 @@ double ViaductModel::bearingVerticalForce(std::size_t i, VectorCRef q, VectorCRe
 double ViaductModel::bearingLateralForce(std::size_t i, VectorCRef q, VectorCRef v, double t) const {
   const Bearing& b = bearings_.at(i);
   return bearingSpringForce(b.girder_uy, b.support_uy, b.ground_uy, b.ky, b.cy, q, v, t);
+}
+
+double ViaductModel::bearingLongitudinalForce(std::size_t i, VectorCRef q) const {
+  const Bearing& b = bearings_.at(i);
+  if (b.girder_ux < 0 || b.kx == 0.0) return 0.0;  // rigid (no element) or sliding (frictionless)
+  return b.kx * (q(b.girder_ux) - (b.support_ux >= 0 ? q(b.support_ux) : 0.0));
 }
 
 Modes ViaductModel::modes(int count) const { return lowestModes(K_, M_, count); }

@@ -175,6 +175,14 @@ class ViaductModel final : public SecondOrderSystem {
   // abutment bearing moves), and the lateral force (N, girder pushed towards +y positive).
   double bearingVerticalForce(std::size_t b, VectorCRef q, VectorCRef v, double t) const;
   double bearingLateralForce(std::size_t b, VectorCRef q, VectorCRef v, double t) const;
+  // Longitudinal: the force the bearing pair passes from its girder end to the support (N, + the
+  // support pushed forward, along +x: the load a braking train puts on the pier), k_x (u_girder −
+  // u_support). Fixed bearings only: sliding ones are frictionless in this model (0), and rigid
+  // bearings have no element to report (0). The ground has no longitudinal motion here.
+  double bearingLongitudinalForce(std::size_t b, VectorCRef q) const;
+  bool bearingFixed(std::size_t b) const { return bearings_[b].fixed; }
+  // The support the pair rests on, 0 (the window's first abutment or pier) .. spanCount().
+  std::size_t bearingSupport(std::size_t b) const { return bearings_[b].support; }
 
   Modes modes(int count) const;
   // "vertical", "lateral", "torsion", "longitudinal", "rotation": the DOF kind with the
@@ -194,6 +202,10 @@ class ViaductModel final : public SecondOrderSystem {
     double kz, cz;                // of the pair
     Index girder_uy, support_uy, ground_uy;
     double ky, cy;
+    Index girder_ux = -1, support_ux = -1;  // -1: fixed (ground or rigid bearing)
+    double kx = 0;                          // of the pair; 0 for a sliding bearing
+    bool fixed = false;
+    std::size_t support = 0;
   };
   struct GroundDof {
     int kind;  // 1 lateral, 2 vertical

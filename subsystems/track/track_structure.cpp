@@ -359,6 +359,15 @@ double TrackStructureModel::subgradeLongitudinalReaction(VectorCRef q, VectorCRe
   return total;
 }
 
+double TrackStructureModel::foundationLongitudinalReaction(VectorCRef q, VectorCRef v) const {
+  double total = subgradeLongitudinalReaction(q, v);
+  if (viaduct_) {
+    const Index nv = viaduct_->dofCount();
+    for (std::size_t b = 0; b < viaduct_->bearingCount(); ++b) total += viaduct_->bearingLongitudinalForce(b, q.tail(nv));
+  }
+  return total;
+}
+
 double TrackStructureModel::foundationVerticalReaction(VectorCRef q, VectorCRef v, double t) const {
   const Index nf = dofCount() - foundation_offset_;
   double total = 0.0;
@@ -554,7 +563,16 @@ void TrackStructure::declareOutputs(OutputRecorder& out) {
   series_mortar_ = out.declare({p + "mortar_vertical_force", "N", "Total vertical force of the mortar layers on the foundation (downward positive)", {"f"}});
   series_reaction_ = out.declare({p + "foundation_vertical_reaction", "N",
                                   "Sum of the bearings' vertical forces (viaduct) or of the subgrade reaction (embankment), compression positive", {"f"}});
+  series_reaction_x_ = out.declare({p + "foundation_longitudinal_reaction", "N",
+                                    "Sum of the girders' bearings' longitudinal forces on their supports (viaduct) or of the subgrade's (embankment), + forward"
+                                    , {"f"}});
   if (viaduct_config_) {
+    // One column per support of the configured viaduct (fixed chainages; 0 outside the span window).
+    std::vector<std::string> sup;
+    for (std::size_t j = 0; j <= viaduct_config_->spans.size(); ++j) sup.push_back("support_" + std::to_string(j));
+    series_bearing_x_ = out.declare({p + "bearing_longitudinal_force", "N",
+                                     "Longitudinal force the girders' bearings pass to each support (abutment or pier head; the fixed bearings, the sliding ones are frictionless), + forward; a span window's end support counts its modelled girder only",
+                                     sup});
     // One column per span of the configured viaduct (fixed chainages; 0 outside the span window).
     std::vector<std::string> cols;
     for (std::size_t s = 0; s < viaduct_config_->spans.size(); ++s) cols.push_back("span_" + std::to_string(s + 1));
@@ -562,7 +580,7 @@ void TrackStructure::declareOutputs(OutputRecorder& out) {
     series_midspan_y_ = out.declare({p + "midspan_lateral_displacement", "m", "Lateral displacement of the girder axis at each midspan (absolute)", cols});
     series_spans_ = out.declare({p + "span_window", "m", "Chainages of the first modelled span's start and the last one's end (the span window)", {"start", "end"}});
   }
-  row_.assign(2 * std::max<std::size_t>(2, viaduct_config_ ? viaduct_config_->spans.size() : 0), 0.0);
+  row_.assign(2 * std::max<std::size_t>(2, viaduct_config_ ? viaduct_config_->spans.size() + 1 : 0), 0.0);
 }
 
 void TrackStructure::recordOutputs(OutputRecorder& out) {
@@ -578,6 +596,15 @@ void TrackStructure::recordOutputs(OutputRecorder& out) {
   out.record(series_mortar_, std::span<const double>(&fm, 1));
   const double fr = model_->foundationVerticalReaction(q, v, time());
   out.record(series_reaction_, std::span<const double>(&fr, 1));
+  const double fx = model_->foundationLongitudinalReaction(q, v);
+  out.record(series_reaction_x_, std::span<const double>(&fx, 1));
+  if (const auto* b = model_->viaduct()) {
+    const std::size_t supports = viaduct_config_->spans.size() + 1;
+    std::fill(row_.begin(), row_.begin() + static_cast<std::ptrdiff_t>(supports), 0.0);
+    for (std::size_t k = 0; k < b->bearingCount(); ++k)
+      row_[spans_.first + b->bearingSupport(k)] += b->bearingLongitudinalForce(k, q.tail(b->dofCount()));
+    out.record(series_bearing_x_, std::span<const double>(row_.data(), supports));
+  }
   if (const auto* b = model_->viaduct()) {
     const Index nf = b->dofCount();
     const std::size_t n = viaduct_config_->spans.size(), first = spans_.first;

@@ -90,10 +90,13 @@ class TrackStructureModel final : public SecondOrderSystem {
   double foundationVerticalReaction(VectorCRef q, VectorCRef v, double t) const;
   // Longitudinal: the force the slabs push their mortar (and so the deck or the base plates)
   // with, +x, N; and the base plates' push on the subgrade (embankment; 0 on the deck — the
-  // girders' fixed bearings take it there, which bridge::ViaductModel does not output).
-  // For outputs and tests.
+  // girders' fixed bearings take it there). For outputs and tests.
   double mortarLongitudinalForce(VectorCRef q, VectorCRef v) const;
   double subgradeLongitudinalReaction(VectorCRef q, VectorCRef v) const;
+  // What the foundation passes on along the line, +x, N: the girders' bearings to their piers
+  // and abutments (viaduct: Σ ViaductModel::bearingLongitudinalForce, the fixed bearings; the
+  // sliding ones are frictionless) plus the subgrade under the base plates (embankment).
+  double foundationLongitudinalReaction(VectorCRef q, VectorCRef v) const;
 
   // Sliding window: the state of slab j resting on the foundation without deformation of the
   // mortar (its mid-plane nodes follow the deck or base plate under them; rotations zero) —
@@ -202,6 +205,7 @@ class TrackStructure final : public Component, public bridge::DeckMotionSource {
   std::unique_ptr<StructuralIntegrator> integrator_;
   int calls_ = 0;
   int series_seat_ = -1, series_pressure_ = -1, series_mortar_ = -1, series_reaction_ = -1, series_midspan_ = -1, series_midspan_y_ = -1, series_spans_ = -1;
+  int series_reaction_x_ = -1, series_bearing_x_ = -1;
   std::vector<double> row_;
 };
 

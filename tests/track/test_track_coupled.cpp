@@ -601,3 +601,75 @@ TEST(TrackCoupled, StaticPreloadOnTheViaductMatchesTheBeam) {
 }
 
 }  // namespace
+
+namespace {
+
+// Braking on the viaduct: a standing 140 kN axle over the middle girder of three 32 m spans (the
+// slab row over all three) pushing the rails forward by 0.2 × its load. Statically the whole
+// force goes rails → fasteners → slabs → mortar → girders → the girders' fixed bearings → piers:
+// the rails' window ends are free axially (the translation is in their basis), the slabs and the
+// girders are free bodies along the line except for their layers and bearings, and the sliding
+// bearings are frictionless. So Σ fastener = mortar = Σ bearing forces = F. Tolerance 1e-6 of the
+// force, as on the embankment (the static preload's 1e-10 relative change; the run starts in the
+// static state and stays). The split between the three fixed bearings is UIC 774-3's question
+// (the share of a span's braking force its own fixed bearing takes; the rest reaches the
+// neighbours through the slab row, the mortar and the rails): printed, and checked only for its
+// sign and that the loaded span's fixed bearing takes the largest share.
+TEST(TrackCoupled, BrakingForceOfAStandingAxleOnTheViaductReachesTheFixedBearings) {
+  bridge::ViaductConfig vc;
+  vc.spans = {32.0, 32.0, 32.0};
+  vc.elements_per_span = 16;
+  track::TrackConfig tc;
+  tc.foundation = track::Foundation::kViaduct;
+  tc.slab_count = 14;
+  tc.start = 48.0 - 7 * tc.slabPitch();
+  const double P = 140e3, mu = 0.2, F = mu * P;
+  moving_loads::MovingLoadConfig axle = standingAxle(48.02, P);
+  axle.braking_ratio = mu;
+  TrackRun run(tc, &vc, 1e-4, &axle, nullptr);
+  const track::RailModal& rm = run.rails->model();
+  auto fastenerSum = [&] {
+    double sum = 0;
+    std::vector<track::FastenerForce> f(rm.supportCount());
+    for (int r = 0; r < 2; ++r) {
+      run.rails->fastenerForces(r, f);
+      for (const track::FastenerForce& ff : f) sum += ff.longitudinal;
+    }
+    return sum;
+  };
+  const auto& sm = run.structure->model();
+  const bridge::ViaductModel& b = *sm.viaduct();
+  auto bearings = [&](std::vector<double>* per_support) {
+    const auto q = run.structure->displacement();
+    double sum = 0;
+    if (per_support) per_support->assign(b.spanCount() + 1, 0.0);
+    for (std::size_t k = 0; k < b.bearingCount(); ++k) {
+      const double f = b.bearingLongitudinalForce(k, q.tail(b.dofCount()));
+      if (!b.bearingFixed(k)) EXPECT_EQ(f, 0.0);  // sliding: frictionless
+      sum += f;
+      if (per_support) (*per_support)[b.bearingSupport(k)] += f;
+    }
+    return sum;
+  };
+  const double b0 = bearings(nullptr);
+  for (int k = 0; k < 2500; ++k) run.scheduler->step();
+  const auto q = run.structure->displacement(), v = run.structure->velocity();
+  std::vector<double> per_support;
+  const double sum = fastenerSum(), mortar = sm.mortarLongitudinalForce(q, v), bearing = bearings(&per_support);
+  const double reaction = sm.foundationLongitudinalReaction(q, v);
+  std::printf("braking %.0f N on the viaduct: fasteners %.4f N, mortar %.4f N, bearings %.4f N (start %.4f N); per support (fixed bearings of spans 1..3 on supports 0..2):",
+              F, sum, mortar, bearing, b0);
+  for (double f : per_support) std::printf(" %.1f", f);
+  std::printf(" N; the loaded span's own fixed bearing %.1f %%\n", 100 * per_support[1] / F);
+  EXPECT_NEAR(b0, F, 1e-6 * F);
+  EXPECT_NEAR(sum, F, 1e-6 * F);
+  EXPECT_NEAR(mortar, F, 1e-6 * F);
+  EXPECT_NEAR(bearing, F, 1e-6 * F);
+  EXPECT_EQ(reaction, bearing);
+  // The middle span's fixed bearing is on support 1; the last support carries only sliding ones.
+  EXPECT_EQ(per_support[3], 0.0);
+  for (std::size_t j = 0; j < 3; ++j) EXPECT_GT(per_support[j], 0.0);
+  EXPECT_GT(per_support[1], std::max(per_support[0], per_support[2]));
+}
+
+}  // namespace
