@@ -7,8 +7,10 @@
 # the slabs through the CA mortar into the girders and their fixed bearings
 # (subsystems/track/README.md, "Axial motion"). The multibody train's braking acts on the
 # carbodies, not through the wheels, so the case uses the moving axle loads. Results:
-# rail/rail_longitudinal_displacement, rail/fastener_longitudinal_force_max and _sum, and the
-# vertical figures as with the other track cases (docs/validation.md). Every key:
+# rail/rail_longitudinal_displacement, rail/fastener_longitudinal_force_max and _sum, what the
+# fixed bearings pass to each pier (track_structure/bearing_longitudinal_force, per support; their
+# sum foundation_longitudinal_reaction = the train's braking force at t0), and the vertical
+# figures as with the other track cases (docs/validation.md). Every key:
 # docs/case-format.md ("train", "track").
 case:
   name: axle_loads_braking_viaduct
