@@ -117,7 +117,7 @@ struct PointResult {
   double normalPenetration = 0;   // (δ_w − g_i) cosδ_i, m (≤ 0: not loaded)
   Vec3 position{};                // contact point (on the wheel) relative to the wheelset centre C, track frame, m
   Vec3 tx{}, ty{}, n{};           // contact frame, track components
-  Vec3 slipVelocity{};            // velocity of the wheel material at the contact point, m/s
+  Vec3 slipVelocity{};            // velocity of the wheel material at the contact point relative to the rail's (its railLongitudinalVelocity), m/s
   Creepage creepage;              // ξ, η, φ (1/m)
   ContactPatch patch;             // a, b, N, δ, p0
   CreepForce creep;               // Fx, Fy, Mz on the wheel, contact frame
