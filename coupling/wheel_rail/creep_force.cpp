@@ -37,8 +37,9 @@ CreepForceModel::CreepForceModel(CreepModel model, const Material& material, con
   polach_.validate();
 }
 
-CreepForce CreepForceModel::evaluate(const ContactPatch& patch, const Creepage& s, double friction,
-                                     double speed) const {
+CreepForce CreepForceModel::evaluate(const ContactPatch& patch, const Creepage& s, double friction_unscaled,
+                                     double speed, double friction_scale) const {
+  const double friction = friction_unscaled * friction_scale;  // × 1 is exact: unscaled runs keep their bits
   if (!(patch.normal_force >= 0.0) || !std::isfinite(patch.normal_force))
     throw std::invalid_argument("CreepForceModel::evaluate: normal force must be finite and ≥ 0");
   if (!(friction >= 0.0) || !(speed >= 0.0) || !std::isfinite(s.xi + s.eta + s.phi))
@@ -68,7 +69,7 @@ CreepForce CreepForceModel::evaluate(const ContactPatch& patch, const Creepage& 
       const double a = patch.a, b = patch.b;
       const double sy_c = std::abs(s.eta + s.phi * a) > std::abs(s.eta) ? s.eta + s.phi * a : s.eta;
       const double sc = std::hypot(s.xi, sy_c);
-      const double mu = polachFriction(polach_, speed * sc);
+      const double mu = polachFriction(polach_, speed * sc) * friction_scale;
       if (sc == 0.0 || mu <= 0.0) return {};
       CreepForce f{0.0, 0.0, 0.0};
       const double sv = std::hypot(s.xi, s.eta);

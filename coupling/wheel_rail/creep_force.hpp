@@ -41,8 +41,10 @@ class CreepForceModel {
   // takes μ from its parameters (μ0 and the falling law) and ignores it. speed: rolling speed
   // V ≥ 0, m/s, only used by Polach for the slip velocity w = V·s_C (s_C: creepage including spin).
   // Throws std::invalid_argument for N < 0, μ < 0, V < 0 or non-finite creepage; allocates nothing.
+  // friction_scale multiplies the friction of every model (Polach: its μ(w)), for a
+  // low-adhesion stretch of rail.
   CreepForce evaluate(const ContactPatch& patch, const Creepage& creepage, double friction,
-                      double speed = 0.0) const;
+                      double speed = 0.0, double friction_scale = 1.0) const;
   CreepModel model() const { return model_; }
 
  private:

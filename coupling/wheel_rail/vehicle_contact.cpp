@@ -105,7 +105,7 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
   k.rollRate = m.roll_rate - (rl.vertical_velocity - rr.vertical_velocity) / (2.0 * b0);
   k.yawRate = m.yaw_rate;
   k.spinVelocity = m.spin;
-  const WheelsetResult r = contact_.evaluateApproach(s, k, approach, config_.friction);
+  const WheelsetResult r = contact_.evaluateApproach(s, k, approach, config_.friction, m.friction_scale);
   out.force = r.force;
   out.moment = r.moment;
   for (int side = 0; side < 2; ++side) {
@@ -128,6 +128,13 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
     for (int i = 0; i < w.count; ++i)
       if (w.points[i].patch.normal_force > 0.0) climb = std::max(climb, s.wheel[side].points[i].radius - r0_);
     out.wheel[side].climb = climb;
+    double power = 0;
+    for (int i = 0; i < w.count; ++i) {
+      const PointResult& p = w.points[i];
+      const Vec3& u = p.slipVelocity;
+      power += p.creep.fx * (u[0] * p.tx[0] + u[1] * p.tx[1] + u[2] * p.tx[2]) + p.creep.fy * (u[0] * p.ty[0] + u[1] * p.ty[1] + u[2] * p.ty[2]);
+    }
+    out.wheel[side].creep_power = power;
   }
 }
 

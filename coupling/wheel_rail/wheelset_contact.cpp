@@ -184,14 +184,14 @@ WheelsetResult WheelsetContact::evaluate(const ContactState& rigid, const Wheels
 }
 
 WheelsetResult WheelsetContact::evaluateApproach(const ContactState& rigid, const WheelsetKinematics& k,
-                                                 const std::array<double, 2>& approach, double friction) const {
+                                                 const std::array<double, 2>& approach, double friction, double friction_scale) const {
   for (const double d : approach)
     if (!std::isfinite(d)) throw std::invalid_argument("WheelsetContact: approach must be finite");
-  return solve(rigid, k, approach, true, friction);
+  return solve(rigid, k, approach, true, friction, friction_scale);
 }
 
 WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetKinematics& k, const std::array<double, 2>& normal,
-                                      bool byApproach, double friction) const {
+                                      bool byApproach, double friction, double friction_scale) const {
   if (!(k.speed >= 0.0) || !std::isfinite(k.speed))
     throw std::invalid_argument("WheelsetContact: speed must be finite and ≥ 0");
 
@@ -243,7 +243,7 @@ WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetK
       w.moment = {};
       for (int i = 0; i < w.count; ++i) {
         PointResult& p = w.points[i];
-        p.creep = p.patch.normal_force > 0.0 ? model_.evaluate(p.patch, p.creepage, friction, V) : CreepForce{};
+        p.creep = p.patch.normal_force > 0.0 ? model_.evaluate(p.patch, p.creepage, friction, V, friction_scale) : CreepForce{};
         p.force = add(add(scale(p.creep.fx, p.tx), scale(p.creep.fy, p.ty)), scale(p.patch.normal_force, p.n));
         p.moment = add(cross(p.position, p.force), scale(p.creep.mz, p.n));
         w.force = add(w.force, p.force);

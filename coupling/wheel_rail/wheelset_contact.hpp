@@ -166,8 +166,9 @@ class WheelsetContact {
   // merged points by the rim rule above (the dynamic vehicle, whose wheelset z and roll give the approach); WheelResult::verticalLoad is
   // then the Σ N_i cosδ_i this gives. A wheel whose points all stay open carries nothing. The
   // patch shapes come from a HertzShapeTable (1e-9 of the exact solve, no iteration).
+  // friction_scale: factor on the creep model's friction (creep_force.hpp).
   WheelsetResult evaluateApproach(const ContactState& rigid, const WheelsetKinematics& kinematics,
-                                  const std::array<double, 2>& approach, double friction) const;
+                                  const std::array<double, 2>& approach, double friction, double friction_scale = 1.0) const;
 
   const CreepForceModel& creepModel() const { return model_; }
   const Material& material() const { return material_; }
@@ -175,7 +176,7 @@ class WheelsetContact {
 
  private:
   WheelsetResult solve(const ContactState& rigid, const WheelsetKinematics& kinematics, const std::array<double, 2>& normal,
-                       bool byApproach, double friction) const;
+                       bool byApproach, double friction, double friction_scale = 1.0) const;
   double wheelOffset_, nominalRadius_;
   CreepForceModel model_;
   Material material_;

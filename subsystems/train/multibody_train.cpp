@@ -110,7 +110,8 @@ std::string carEndPointsError(const MultibodyTrainConfig& c) {
 
 MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& config, const vehicle::WheelRailContactModel& contact,
                                const line::Alignment& alignment, const line::TrackIrregularity* irregularity)
-    : Component(std::move(name)), config_(config), alignment_(alignment), damper_(config.connection.damper.asMaxwell()) {
+    : Component(std::move(name)), config_(config), alignment_(alignment), free_(config.longitudinal_motion == LongitudinalMotion::kFree),
+      damper_(config.connection.damper.asMaxwell()) {
   const auto& c = config_;
   damper_y_ = endDamperPositions(c);
   // One model per car type, and one for the held car's type with its carbody held.
@@ -121,6 +122,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
     options.wheelset_spin = c.wheelset_spin;
     options.hold_carbody_longitudinal = held;
     options.static_speed = c.speed;
+    options.bearings_free_spin = c.longitudinal_motion == LongitudinalMotion::kFree;
     models_.push_back(std::make_unique<vehicle::CarModel>(
         vehicle::describeCar(c.car_types[type], "multibody_train.car_types[" + std::to_string(type) + "]"), contact, options));
     return static_cast<int>(models_.size()) - 1;
@@ -132,7 +134,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
     std::size_t type = 0;
     while (c.car_types[type].name != c.formation[i]) ++type;
     int m;
-    if (static_cast<int>(i) == c.held_car) {
+    if (!free_ && static_cast<int>(i) == c.held_car) {
       if (held_model < 0) held_model = makeModel(type, true);
       m = held_model;
     } else {
@@ -144,6 +146,19 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
                                                    car_settings, 0.0, c.irregularity_ramp));
   }
   ends_.resize(cars_.size() - 1);
+  if (free_) {
+    const double r0 = contact.rollingRadius();
+    for (const auto& car : cars_)
+      for (const vehicle::CarBody& b : car->model().description().bodies) effective_mass_ += b.mass + (b.wheelset ? b.inertia[1] / (r0 * r0) : 0.0);
+  }
+  if (c.traction) {
+    std::vector<std::string> types;
+    for (const auto& t : c.car_types) types.push_back(t.name);
+    std::vector<vehicle::Car*> cars;
+    double mass = 0;
+    for (const auto& car : cars_) cars.push_back(car.get()), mass += car->model().totalMass();
+    drives_ = std::make_unique<MultibodyDrives>(*c.traction, types, c.formation, cars, mass);
+  }
   // Flexible carbodies: the modal points at the car-end attachments, so that the car-end loads
   // act on the modes and the attachments move with them.
   end_points_.resize(cars_.size());
@@ -180,7 +195,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
   }
   std::size_t rows = 1;
   for (const auto& car : cars_) rows = std::max(rows, vehicle::carSeriesRowSize(car->model()));
-  row_.assign(std::max(rows, ends_.size()), 0.0);
+  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->axleCount() : std::size_t{0}}), 0.0);
   if (c.scheme == MultibodyScheme::kMonolithic) {
     whole_ = std::make_unique<WholeTrainSystem>(*this);
     OdeSettings o;
@@ -202,7 +217,7 @@ void MultibodyTrain::evaluateEnd(std::size_t e, double t, const double* qf, cons
   const auto& dr = rear.model().description();
   const int cf = df.carbody, cr = dr.carbody;
   const vehicle::CarBody &bf = df.bodies[static_cast<std::size_t>(cf)], &br = dr.bodies[static_cast<std::size_t>(cr)];
-  const double V = config_.speed, L = config_.car_spacing;
+  const double V = free_ ? front.speedAt(t) : config_.speed, L = config_.car_spacing;
   const double sf = front.chainageAt(t) + bf.x0, sr = rear.chainageAt(t) + br.x0;
   const vehicle::TrackFrame Tf = vehicle::trackFrame(alignment_.at(sf), V, 0.0), Tr = vehicle::trackFrame(alignment_.at(sr), V, 0.0);
   const vehicle::FramePlacement pl = vehicle::placeRelative(Tf, Tr, sr - sf, V);
@@ -331,6 +346,17 @@ void MultibodyTrain::initialize(double t0) {
   t0_ = t0;
   has_previous_ = false;
   std::fill(stroke_.begin(), stroke_.end(), 0.0);
+  if (free_) {
+    frame_acceleration_ = 0.0;
+    notch_ = 0.0;
+    for (std::size_t i = 0; i < cars_.size(); ++i)
+      cars_[i]->setFrameMotion(t0, config_.start - static_cast<double>(i) * config_.car_spacing, config_.speed, 0.0);
+  }
+  if (drives_) {
+    drives_->initialize(config_.speed);
+    torque_command_ = 0.0;
+    for (std::size_t i = 0; i < cars_.size(); ++i) drives_->setFriction(i, t0), drives_->applyLoads(i, torque_command_);
+  }
   for (auto& c : cars_) c->initialize(t0);
   const std::size_t m = damper_y_.size();
   for (std::size_t e = 0; e < ends_.size(); ++e)
@@ -339,6 +365,7 @@ void MultibodyTrain::initialize(double t0) {
   for (std::size_t i = 0; i < cars_.size(); ++i) {
     applyEndLoads(i, t0, i > 0 ? &ends_[i - 1] : nullptr, i + 1 < cars_.size() ? &ends_[i] : nullptr);
     cars_[i]->initialize(t0);  // again, with the car-end loads
+    if (drives_) drives_->rates(i, torque_command_);
   }
   if (ode_) {
     Vector y(whole_->size());
@@ -377,6 +404,13 @@ void MultibodyTrain::partitionStep(int g, double t_new, double tau, bool first) 
   // car owns (its front end).
   for (std::size_t i = begin; i < end; ++i) {
     cars_[i]->predictStep(t_new);
+    if (drives_) {
+      // The drives' states to t_new, their torques with the car's new spin (loads held over the
+      // car's evaluation at t_new), the friction under its wheelsets there.
+      drives_->predict(i, dt, first);
+      drives_->setFriction(i, t_new);
+      drives_->applyLoads(i, torque_command_);
+    }
     if (i == 0) continue;
     for (std::size_t k = (i - 1) * m; k < i * m; ++k) {
       stroke_[k] += ((1.0 + phi) * stroke_rate_[k] - phi * stroke_rate_prev_[k]) * dt;
@@ -414,6 +448,61 @@ void MultibodyTrain::partitionStep(int g, double t_new, double tau, bool first) 
     const CarEndState* rear_end = i + 1 < n ? (i + 1 == end && rear_boundary ? &rear_boundary->front_view : &ends_[i]) : nullptr;
     applyEndLoads(i, t_new, i > 0 ? &ends_[i - 1] : nullptr, rear_end);
     cars_[i]->finishStep();
+    if (drives_) drives_->rates(i, torque_command_);
+  }
+}
+
+double MultibodyTrain::relativeForce() const {
+  const double r0 = cars_.front()->model().contact().rollingRadius();
+  double f = 0;
+  for (const auto& car : cars_) {
+    const auto& bodies = car->model().description().bodies;
+    const bool spin = car->model().options().wheelset_spin;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      f += bodies[b].mass * car->a()(static_cast<Index>(6 * b));
+      if (bodies[b].wheelset && spin) f += bodies[b].inertia[1] / r0 * car->a()(static_cast<Index>(6 * b + 4));
+    }
+  }
+  return f;
+}
+
+double MultibodyTrain::relativeMomentum() const {
+  const double r0 = cars_.front()->model().contact().rollingRadius();
+  double p = 0;
+  for (const auto& car : cars_) {
+    const auto& bodies = car->model().description().bodies;
+    const bool spin = car->model().options().wheelset_spin;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      p += bodies[b].mass * car->v()(static_cast<Index>(6 * b));
+      if (bodies[b].wheelset && spin) p += bodies[b].inertia[1] / r0 * car->v()(static_cast<Index>(6 * b + 4));
+    }
+  }
+  return p;
+}
+
+// The frames may move in any way: the cars' equations carry the frames' acceleration exactly.
+// They are made to follow the train's mean motion, so that the bodies' motion relative to them
+// stays small (the car model is linearised about its frames, and the irregularity is sampled
+// at the frames' chainage): for each macro step a constant acceleration
+//   A ← A + [Σ m a_x + Σ (J/r0) a_spin] / M_eff + [Σ m v_x + Σ (J/r0) v_spin] / (M_eff h),
+// from the relative accelerations and velocities at the step's start. The first term is the
+// part of the train's acceleration the frames missed (the relative accelerations are
+// (a_train − A) for every body when the train accelerates as a whole, (a_train − A)/r0 for
+// every spin); the second returns the relative momentum the last step's constant A left
+// (deadbeat in one step, so the relative speed does not wander). Serial, in car order: the same
+// bits for any thread count and partitioning of the same cars.
+void MultibodyTrain::updateFrameMotion(double t, double h) {
+  frame_acceleration_ += (relativeForce() + relativeMomentum() / h) / effective_mass_;
+  const double V = cars_.front()->speedAt(t);
+  for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, frame_acceleration_);
+  if (drives_) {
+    const traction::DriverConfig& d = drives_->config().driver;
+    const double target = d.programme(d.mode == traction::DriverMode::kNotchChainage ? cars_.front()->chainageAt(t) : t);
+    // The longitudinal train's applied-notch law (rate-limited first-order approach), one
+    // explicit step per macro step; the torque command is held over the step.
+    const double step = std::clamp((target - notch_) / 0.1, -drives_->notchRate(), drives_->notchRate()) * h;
+    notch_ = std::abs(step) < std::abs(target - notch_) ? notch_ + step : target;
+    torque_command_ = drives_->torqueCommand(notch_, V);
   }
 }
 
@@ -445,6 +534,7 @@ void MultibodyTrain::advance(double t, double h) {
   const long steps = std::lround(h / step);
   if (steps < 1 || std::abs(static_cast<double>(steps) * step - h) > 1e-9 * h)
     throw SolverError(name(), t, 0, "the macro step is not a multiple of the train's zhai step");
+  if (free_) updateFrameMotion(t, h);
   snapshotBoundaries();
   const int P = config_.partitions;
   std::fill(errors_.begin(), errors_.end(), nullptr);
@@ -470,10 +560,29 @@ void MultibodyTrain::advance(double t, double h) {
 void MultibodyTrain::declareOutputs(OutputRecorder& out) {
   car_series_.clear();
   for (const auto& c : cars_) car_series_.push_back(vehicle::declareCarSeries(out, *c));
+  const std::string p = name() + "/";
+  if (free_)
+    frame_series_ = out.declare({p + "frame_motion", "SI", "Free longitudinal motion: the frames' speed (m/s) and acceleration (m/s^2), the lead car's chainage (m), the driver's applied notch (-)",
+                                 {"speed", "acceleration", "lead_chainage", "notch"}});
+  if (drives_) {
+    std::vector<std::string> axles;
+    for (std::size_t a = 0; a < drives_->axleCount(); ++a)
+      axles.push_back("car_" + std::to_string(drives_->axle(a).car + 1) + "_axle_" + std::to_string(drives_->axle(a).wheelset + 1));
+    const std::string q = p + "traction/";
+    auto& s = traction_series_;
+    s.motor_torque = out.declare({q + "motor_torque", "N*m", "Motor air-gap torque T_e", axles});
+    s.axle_torque = out.declare({q + "axle_torque", "N*m", "Torque of the gear on the wheelset (its reaction on the bogie frame)", axles});
+    s.reference = out.declare({q + "torque_reference", "N*m", "Torque command after the anti-slip factor", axles});
+    s.slip_factor = out.declare({q + "slip_factor", "-", "Anti-slip torque factor", axles});
+    s.slip_speed = out.declare({q + "slip_speed", "m/s", "Wheelset circumferential speed minus its speed over the rail", axles});
+    s.creep_force = out.declare({q + "creep_force", "N", "Longitudinal creep force of the wheelset's two wheels (contact model)", axles});
+    s.motor_speed = out.declare({q + "motor_speed", "rad/s", "Motor speed", axles});
+    s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy",
+                            {"airgap", "losses", "wheel_work", "creep_dissipation", "stored"}});
+  }
   std::vector<std::string> ends;
   for (std::size_t e = 0; e < ends_.size(); ++e) ends.push_back(std::to_string(e + 1) + "-" + std::to_string(e + 2));
   if (ends.empty()) return;
-  const std::string p = name() + "/";
   end_series_.force = out.declare({p + "end_force", "N", "Longitudinal car-end force, coupler + end dampers (< 0 tension)", ends});
   end_series_.deflection = out.declare({p + "coupler_deflection", "m", "Change of the coupler's pivot distance (+ extension)", ends});
   end_series_.lateral = out.declare({p + "coupler_lateral_force", "N", "Lateral component of the coupler force on the front car (+ left)", ends});
@@ -483,6 +592,30 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
 
 void MultibodyTrain::recordOutputs(OutputRecorder& out) {
   for (std::size_t i = 0; i < cars_.size(); ++i) vehicle::recordCarSeries(out, *cars_[i], car_series_[i], row_);
+  if (free_) {
+    const double r[4] = {frameSpeed(), frame_acceleration_, cars_.front()->chainageAt(t_), notch_};
+    out.record(frame_series_, std::span<const double>(r, 4));
+  }
+  if (drives_) {
+    const std::size_t na = drives_->axleCount();
+    auto put = [&](int series, auto value) {
+      for (std::size_t a = 0; a < na; ++a) row_[a] = value(a);
+      out.record(series, std::span<const double>(row_.data(), na));
+    };
+    const MultibodyDrives& d = *drives_;
+    put(traction_series_.motor_torque, [&](std::size_t a) { return d.axle(a).out.motor_torque; });
+    put(traction_series_.axle_torque, [&](std::size_t a) { return d.axle(a).out.axle_torque; });
+    put(traction_series_.reference, [&](std::size_t a) { return d.axle(a).out.torque_reference; });
+    put(traction_series_.slip_factor, [&](std::size_t a) { return d.state(a)[traction::kMountedSlipFactor]; });
+    put(traction_series_.slip_speed, [&](std::size_t a) { return d.axle(a).slip_speed; });
+    put(traction_series_.creep_force, [&](std::size_t a) { return d.axle(a).creep_force; });
+    put(traction_series_.motor_speed, [&](std::size_t a) { return d.state(a)[traction::kMountedMotorSpeed]; });
+    double e[5] = {0, 0, 0, 0, d.storedEnergy()};
+    for (std::size_t a = 0; a < na; ++a)
+      e[0] += d.energy(a, MultibodyDrives::kAirgap), e[1] += d.energy(a, MultibodyDrives::kLosses), e[2] += d.energy(a, MultibodyDrives::kWheelWork);
+    for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i);
+    out.record(traction_series_.energy, std::span<const double>(e, 5));
+  }
   if (ends_.empty()) return;
   auto put = [&](int series, auto value) {
     for (std::size_t e = 0; e < ends_.size(); ++e) row_[e] = value(ends_[e]);
@@ -515,6 +648,8 @@ void MultibodyTrain::saveState(StateArchive& a) const {
   a.putReals(p + "car_ends", ends);
   for (const auto& c : cars_) c->saveState(a, c->name() + "/");
   if (ode_) ode_->saveState(a, p + "ode/");
+  if (free_) a.putReals(p + "free_motion", std::vector<double>{frame_acceleration_, notch_, torque_command_});
+  if (drives_) drives_->saveState(a, p + "traction/");
 }
 
 void MultibodyTrain::loadState(const StateArchive& a) {
@@ -539,6 +674,11 @@ void MultibodyTrain::loadState(const StateArchive& a) {
     std::copy(x + 14, x + 20, s.rear.begin());
   }
   if (ode_) ode_->loadState(a, p + "ode/");
+  if (free_) {
+    const auto& m = a.reals(p + "free_motion", 3);
+    frame_acceleration_ = m[0], notch_ = m[1], torque_command_ = m[2];
+  }
+  if (drives_) drives_->loadState(a, p + "traction/");
 }
 
 IntegratorStatistics MultibodyTrain::statistics() const {

@@ -47,6 +47,7 @@
 #include <exception>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@
 #include "hstsim/core/ode_integrator.hpp"
 #include "hstsim/core/schema.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
+#include "subsystems/train/multibody_traction.hpp"
 #include "subsystems/vehicle/car.hpp"
 #include "subsystems/vehicle/car_outputs.hpp"
 
@@ -78,6 +80,10 @@ struct CarEndAttachment {
 };
 
 enum class MultibodyScheme { kCyclic, kMonolithic };
+// prescribed: the frames run at the constant speed and one car is held (its holding force is
+// the train's traction); free: no car is held, the frames follow the train's own mean motion
+// (drives, force programmes), multibody_train.cpp.
+enum class LongitudinalMotion { kPrescribed, kFree };
 
 struct MultibodyTrainConfig;
 // Empty, or why a flexible car type's modal file lacks a car-end point (the case check).
@@ -98,6 +104,8 @@ struct MultibodyTrainConfig {
   MultibodyScheme scheme = MultibodyScheme::kCyclic;
   int partitions = 1;
   vehicle::CarIntegratorSettings integrator;
+  LongitudinalMotion longitudinal_motion = LongitudinalMotion::kPrescribed;
+  std::optional<MultibodyTractionConfig> traction;
 
   template <class V>
   void visit(V& v) {
@@ -108,7 +116,7 @@ struct MultibodyTrainConfig {
     v.optional("car_spacing", car_spacing, {"m", "Distance between the centres of neighbouring cars (= the length between the coupler planes)"}, s::positive());
     v.section("connection", connection, {"", "Car-end connection laws (the same at every car end)"});
     v.section("attachment", attachment, {"", "Attachment points of the car-end connection"});
-    v.required("speed", speed, {"m/s", "Constant running speed"}, s::positive());
+    v.required("speed", speed, {"m/s", "Constant running speed (longitudinal_motion prescribed) or the speed at t = 0 (free)"}, s::positive());
     v.optional("start", start, {"m", "Chainage of the lead car's centre at t = 0 (car i at start - i * car_spacing)"});
     v.optional("irregularity_ramp", irregularity_ramp, {"m", "The track irregularity fades in (half-cosine) over the first this many metres each car runs"}, s::nonNegative());
     v.optional("wheelset_spin", wheelset_spin, {"-", "Wheelsets roll freely (spin DOF); false: spin locked at V/r0"});
@@ -118,6 +126,22 @@ struct MultibodyTrainConfig {
              {"-", "cyclic: car by car in P partitions with Zhai's method (seed 3.1); monolithic: the whole train as one CVODE BDF system (reference)"});
     v.optional("partitions", partitions, {"-", "Contiguous partitions of cars advanced concurrently (cyclic); results do not depend on it"}, s::atLeast(1));
     v.section("integrator", integrator, {"", "Time integration: method zhai (cyclic) or bdf (monolithic) and its settings"});
+    v.choice("longitudinal_motion", longitudinal_motion, {{"prescribed", LongitudinalMotion::kPrescribed}, {"free", LongitudinalMotion::kFree}},
+             {"-", "prescribed: the frames run at `speed` and held_car is held there; free: no car is held, the train's speed follows from its drives "
+                   "and force programmes (the frames follow the train's mean motion)"});
+    v.optionalSection("traction", traction, {"", "Traction drives on the motored wheelsets of the motor cars, the driver's notch programme, low-adhesion sections (needs longitudinal_motion: free)"});
+    v.check(!traction || longitudinal_motion == LongitudinalMotion::kFree, "longitudinal_motion", "traction needs longitudinal_motion: free (the drives decide the speed)");
+    v.check(longitudinal_motion == LongitudinalMotion::kPrescribed || scheme == MultibodyScheme::kCyclic, "scheme",
+            "longitudinal_motion: free needs scheme cyclic");
+    if (traction) {
+      std::string unknown;
+      for (const DrivenCarType& t : traction->car_types) {
+        bool found = false;
+        for (const auto& c : car_types) found = found || c.name == t.name;
+        if (!found && unknown.empty()) unknown = t.name;
+      }
+      v.check(unknown.empty(), "traction.car_types", "'" + unknown + "' is not a car type of multibody_train.car_types");
+    }
     v.check(partitions <= static_cast<int>(formation.size()), "partitions", "cannot exceed the number of cars");
     v.check(held_car < static_cast<int>(formation.size()), "held_car", "must be a car of the formation (0 .. count-1)");
     v.check(connection.damper_count <= 2, "connection.damper_count", "0, 1 or 2 dampers per car end");
@@ -190,6 +214,16 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   void fieldDisplacement(std::size_t mesh, std::span<double> out) const override { vehicle::carFieldDisplacement(cars_, t0_, mesh, out); }
   std::optional<StopRequest> stopRequest() const override { return vehicle::derailmentStopRequest(cars_); }
 
+  // longitudinal_motion free: the frames' speed and acceleration now (m/s, m/s²); the drives.
+  double frameSpeed() const { return cars_.front()->speedAt(t_); }
+  double frameAcceleration() const { return frame_acceleration_; }
+  double notch() const { return notch_; }
+  const MultibodyDrives* drives() const { return drives_.get(); }
+  // Σ m v_x + Σ J/r0 ω_spin over the bodies' motion relative to the frames (kg·m/s): what the
+  // frames' acceleration keeps at zero.
+  double relativeMomentum() const;
+  double effectiveMass() const { return effective_mass_; }  // Σ m + Σ J_w/r0² (kg)
+
  private:
   class WholeTrainSystem;
   // Car end e from the two cars' states at time t (each car's frame from its chainage), with
@@ -205,8 +239,20 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   void snapshotBoundaries();
   void pushMonolithicState();  // monolithic: the ODE state → cars (and their evaluations)
 
+  // free motion: the frames' acceleration for the macro step from t (the train's mean
+  // acceleration, multibody_train.cpp), each car's frame piece from there; the driver's notch.
+  void updateFrameMotion(double t, double h);
+  double relativeForce() const;  // Σ m a_x + Σ J/r0 a_spin relative to the frames (N)
+
   MultibodyTrainConfig config_;
   const line::Alignment& alignment_;
+  bool free_ = false;
+  double frame_acceleration_ = 0, notch_ = 0, torque_command_ = 0, effective_mass_ = 0;
+  std::unique_ptr<MultibodyDrives> drives_;
+  int frame_series_ = -1;
+  struct TractionSeries {
+    int motor_torque = -1, axle_torque = -1, reference = -1, slip_factor = -1, slip_speed = -1, creep_force = -1, motor_speed = -1, energy = -1;
+  } traction_series_;
   std::vector<std::unique_ptr<vehicle::CarModel>> models_;  // one per car type (+ the held car's)
   std::vector<std::unique_ptr<vehicle::Car>> cars_;
   double t0_ = 0;  // the run's start (initialize), the snapshots' reference

@@ -14,7 +14,7 @@ Car::Car(std::string name, const CarModel& model, const line::Alignment& alignme
          double start, double speed, const CarIntegratorSettings& settings, double deceleration, double irregularity_ramp)
     : name_(std::move(name)), model_(model), alignment_(alignment), irregularity_(irregularity), start_(start), speed_(speed),
       deceleration_(deceleration), ramp_(irregularity_ramp),
-      settings_(settings), rail_input_(2 * model.wheelsets().size()), external_(static_cast<std::size_t>(model.bodyCount()), BodyLoad{}),
+      friction_scale_(model.wheelsets().size(), 1.0), settings_(settings), rail_input_(2 * model.wheelsets().size()), external_(static_cast<std::size_t>(model.bodyCount()), BodyLoad{}),
       external_modal_(static_cast<std::size_t>(model.modeCount()), 0.0),
       attached_(external_.size(), BodyLoad{}), attached_modal_(external_modal_.size(), 0.0), combined_(external_.size(), BodyLoad{}),
       combined_modal_(external_modal_.size(), 0.0), ws_(model.makeWorkspace()) {
@@ -39,6 +39,10 @@ void Car::setInitialState(const Vector& q, const Vector& v) {
   if (q.size() != q_.size() || v.size() != v_.size()) throw std::invalid_argument(name_ + ": initial state of the wrong size");
   q_ = q;
   v_ = v;
+}
+
+void Car::setFrameMotion(double t0, double chainage, double speed, double acceleration) {
+  free_ = {true, t0, chainage, speed, acceleration};
 }
 
 void Car::rampAt(double t, double& f, double& df) const {
@@ -99,8 +103,8 @@ void Car::evaluate(double t, const double* q, const double* v, const double* z, 
       external = combined_.data();
       external_modal = combined_modal_.data();
     }
-    model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), -deceleration_, rail_input_.data(), q, v, z, a, zdot, ws_, f, df,
-                    external, external_modal_.empty() ? nullptr : external_modal);
+    model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), frameAcceleration(), rail_input_.data(), q, v, z, a, zdot, ws_, f, df,
+                    external, external_modal_.empty() ? nullptr : external_modal, friction_scale_.data());
   } catch (const SolverError&) {
     throw;
   } catch (const std::exception& e) {
@@ -123,8 +127,8 @@ void Car::rhs(double t, const double* y, double* ydot) const {
     external = combined_.data();
     external_modal = combined_modal_.data();
   }
-  model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), -deceleration_, rail_input_.data(), y, y + n, y + 2 * n, ydot + n,
-                  ydot + 2 * n, ws_, f, df, external, external_modal_.empty() ? nullptr : external_modal);
+  model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), frameAcceleration(), rail_input_.data(), y, y + n, y + 2 * n, ydot + n,
+                  ydot + 2 * n, ws_, f, df, external, external_modal_.empty() ? nullptr : external_modal, friction_scale_.data());
 }
 
 void Car::initialize(double t0) {
@@ -255,6 +259,10 @@ void Car::saveState(StateArchive& a, const std::string& p) const {
     a.putReals(p + "attached_load/" + slot.owner, att);
     if (!slot.modal.empty()) a.putReals(p + "attached_modal_load/" + slot.owner, slot.modal);
   }
+  if (free_.on) {
+    a.putReals(p + "frame_motion", std::vector<double>{free_.t0, free_.chainage, free_.speed, free_.acceleration});
+    a.putReals(p + "friction_scale", friction_scale_);
+  }
   if (derailment_.occurred) {
     const Derailment& d = derailment_;
     a.putInts(p + "derailment/ints", std::vector<std::int64_t>{static_cast<std::int64_t>(d.kind), d.wheelset, d.side});
@@ -288,6 +296,12 @@ void Car::loadState(const StateArchive& a, const std::string& p) {
       const auto& modal = a.reals(p + "attached_modal_load/" + slot.owner, static_cast<std::int64_t>(slot.modal.size()));
       slot.modal.assign(modal.begin(), modal.end());
     }
+  }
+  if (a.has(p + "frame_motion")) {
+    const auto& m = a.reals(p + "frame_motion", 4);
+    free_ = {true, m[0], m[1], m[2], m[3]};
+    const auto& fs = a.reals(p + "friction_scale", static_cast<std::int64_t>(friction_scale_.size()));
+    friction_scale_.assign(fs.begin(), fs.end());
   }
   derailment_ = {};
   if (a.has(p + "derailment/ints")) {

@@ -79,8 +79,28 @@ class Car final : private FirstOrderSystem {
 
   const std::string& name() const { return name_; }
   const CarModel& model() const { return model_; }
-  double speedAt(double t) const { return speed_ - deceleration_ * t; }
-  double chainageAt(double t) const { return start_ + (speed_ - 0.5 * deceleration_ * t) * t; }
+  double speedAt(double t) const {
+    return free_.on ? free_.speed + free_.acceleration * (t - free_.t0) : speed_ - deceleration_ * t;
+  }
+  double chainageAt(double t) const {
+    if (free_.on) {
+      const double tau = t - free_.t0;
+      return free_.chainage + (free_.speed + 0.5 * free_.acceleration * tau) * tau;
+    }
+    return start_ + (speed_ - 0.5 * deceleration_ * t) * t;
+  }
+  // The frames' tangential acceleration dV/dt at any t (m/s²).
+  double frameAcceleration() const { return free_.on ? free_.acceleration : -deceleration_; }
+  // A train whose speed is free (its drives and brakes decide it, subsystems/train) moves the
+  // car's frames from t0 on at the constant acceleration `acceleration` from `chainage` (the car
+  // centre's) and `speed`; the user sets a new piece at every macro step from the train's
+  // state. The equations of motion carry the frames' acceleration exactly (car_model.hpp), so
+  // the piece is a choice of reference, not an approximation. In the checkpoint once set.
+  void setFrameMotion(double t0, double chainage, double speed, double acceleration);
+  bool frameMotionFree() const { return free_.on; }
+  // Factor on the contact's friction under each wheelset (a low-adhesion stretch), held over a
+  // step like the rail motion; 1 by default.
+  std::span<double> frictionScale() { return friction_scale_; }
 
   // Rail motion under each wheel (2 per wheelset: left, right), added to the irregularity; held
   // over a step. Zero on rigid track.
@@ -162,6 +182,11 @@ class Car final : private FirstOrderSystem {
   const line::Alignment& alignment_;
   const line::TrackIrregularity* irregularity_;
   double start_, speed_, deceleration_, ramp_;
+  struct FreeMotion {
+    bool on = false;
+    double t0 = 0, chainage = 0, speed = 0, acceleration = 0;
+  } free_;
+  std::vector<double> friction_scale_;
   void rampAt(double t, double& f, double& df) const;
   CarIntegratorSettings settings_;
   std::vector<RailMotion> rail_input_;

@@ -265,7 +265,8 @@ CarWorkspace CarModel::makeWorkspace() const {
 
 void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrregularity* irregularity, double chainage, double V,
                         double dV, const RailMotion* rail_input, const double* q, const double* v, const double* z, double* a, double* zdot,
-                        CarWorkspace& ws, double f, double df, const BodyLoad* external, const double* external_modal) const {
+                        CarWorkspace& ws, double f, double df, const BodyLoad* external, const double* external_modal,
+                        const double* friction_scale) const {
   const int n = bodyCount();
   // Frames of every body and their placement relative to the carbody's frame.
   for (int i = 0; i < n; ++i) {
@@ -390,7 +391,15 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     const Vec3 span{bu.x0 + e.p_upper[0] - bl.x0 - e.p_lower[0], e.p_upper[1] - e.p_lower[1], bu.height + e.p_upper[2] - bl.height - e.p_lower[2]};
     const Vec3 half = scale(0.5, add(span, d));
     applyForce(e.upper, e.p_upper, e.flex_upper, F, scale(-1.0, half));
+    const double spin_before = ws.suspension_load[e.lower][4];
     applyForce(e.lower, e.p_lower, e.flex_lower, scale(-1.0, F), half);
+    if (options_.bearings_free_spin && d_.bodies[e.lower].wheelset) {
+      // The axlebox, not the spinning axle, takes the moment about y: it reaches the frame the
+      // axlebox hangs on (through its arm and springs), so the pair keeps its moment balance.
+      const double m = ws.suspension_load[e.lower][4] - spin_before;
+      ws.suspension_load[e.lower][4] = spin_before;
+      ws.suspension_load[e.upper][4] += m;
+    }
   }
 
   if (external)
@@ -411,6 +420,7 @@ void CarModel::evaluate(const line::Alignment& alignment, const line::TrackIrreg
     m.yaw_rate = v[6 * i + 5] + F.omega[2];
     m.spin = V / contact_.rollingRadius() + (options_.wheelset_spin ? v[6 * i + 4] : 0.0);
     m.static_approach = {static_approach_[2 * w], static_approach_[2 * w + 1]};
+    m.friction_scale = friction_scale ? friction_scale[w] : 1.0;
     line::RailIrregularity r{};
     if (irregularity) r = irregularity->at(chainage + d_.bodies[i].x0);
     // The rails as the wheel meets them: f·r, at the rate V (f r' + f' r).

@@ -115,6 +115,15 @@ struct CarOptions {
   // contact angle of the centred S1002/UIC60 wheelset), so at speed each wheel's normal contact
   // carries its static load less that share, and the car starts in vertical balance.
   double static_speed = 0;
+  // true: the axlebox bearings pass no moment about the axle, so the suspension forces' moments
+  // about y do not act on a wheelset's spin: the axleboxes (not modelled as bodies) take them and
+  // hand them to the bogie frame they hang on. false keeps the earlier model, in which they act
+  // on the spin: e.g. the axlebox-arm node, 16 mm above the
+  // axle, carrying a motored wheelset's 9 kN of traction would brake its spin by 150 N·m (3 % of
+  // the drive's torque). Set by the multibody train with free longitudinal motion (the drives);
+  // the prescribed-speed runs keep false, so their results stay bitwise as validated (the
+  // longitudinal arm forces of a free-rolling wheelset are small there).
+  bool bearings_free_spin = false;
 };
 
 // Load on one body from outside the car (the car-end connections of a train): force (3) and
@@ -161,12 +170,13 @@ class CarModel {
   // rigid track). irregularity may be null; it is scaled by irregularity_scale (its fade-in,
   // with the slope d(scale)/ds along the line). external: null or one load per body, added to
   // the suspension's; external_modal: null or one generalised force per carbody mode (Σ Φ_k(P)·F
-  // of loads from outside the car at carbody points P), added to the modal forces. Throws
+  // of loads from outside the car at carbody points P), added to the modal forces;
+  // friction_scale: null or one factor on the contact's friction per wheelset. Throws
   // std::runtime_error from the contact.
   void evaluate(const line::Alignment& alignment, const line::TrackIrregularity* irregularity, double chainage, double speed,
                 double acceleration, const RailMotion* rail_input, const double* q, const double* v, const double* z, double* a, double* zdot,
                 CarWorkspace& ws, double irregularity_scale = 1.0, double irregularity_scale_slope = 0.0,
-                const BodyLoad* external = nullptr, const double* external_modal = nullptr) const;
+                const BodyLoad* external = nullptr, const double* external_modal = nullptr, const double* friction_scale = nullptr) const;
 
  private:
   void computeStatics();

@@ -35,6 +35,9 @@ struct WheelsetMotion {
   double roll_rate = 0;      // rad/s, absolute about x (includes the frame's roll rate on cant ramps)
   double yaw_rate = 0;       // rad/s, absolute about z (includes the frame's V·κ on curves)
   double spin = 0;           // rad/s about the axle (+ rolling forward)
+  // Factor on the contact's friction coefficient (a low-adhesion stretch of rail: wet, leaves);
+  // 1 everywhere unless the car's user sets it (MultibodyTrain with traction).
+  double friction_scale = 1.0;
   // Vertical approach of each wheel to its rail at the reference pose (q = 0): the Hertz
   // approach under the static wheel load, so that q = 0 is the static equilibrium.
   std::array<double, 2> static_approach{};
@@ -55,6 +58,9 @@ struct WheelForces {
   // radius, m (how far the contact has climbed up the flange; 0 centred).
   double approach = 0;
   double climb = 0;
+  // Rate of work of the tangential creep forces on the wheel's slip velocity relative to the
+  // rail, summed over the points, W (≤ 0: the power dissipated in the contact is −creep_power).
+  double creep_power = 0;
 };
 
 struct WheelsetForces {

@@ -6,3 +6,7 @@ hstsim_add_gtest(test_multibody_train
   SOURCES test_multibody_train.cpp
   LIBS hstsim_coupling hstsim_io
   LABELS validation)
+hstsim_add_gtest(test_multibody_traction
+  SOURCES test_multibody_traction.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)
