@@ -674,6 +674,8 @@ struct CaseConfig {
       }
       v.check(!vehicle || vehicle->deceleration == 0.0, (key + ".car").c_str(),
               "a pantograph runs at constant speed: vehicle.deceleration must be 0 with a pantograph on the car");
+      v.check(!multibody_train || multibody_train->longitudinal_motion == train::LongitudinalMotion::kPrescribed, (key + ".car").c_str(),
+              "a pantograph runs at constant speed: multibody_train.longitudinal_motion must be prescribed with a pantograph on a car");
       bool straight = line && line->alignment.vertical.empty();
       if (line)
         for (const auto& e : line->alignment.elements) straight = straight && e.type == line::AlignmentElementType::kStraight;

@@ -55,7 +55,59 @@ double MultibodyDrives::torqueCommand(double notch, double speed) const {
   return f / static_cast<double>(axles_.size()) * r0_ / (dc.gear_ratio * dc.gear_efficiency);
 }
 
+double MultibodyDrives::pantographPower() const {
+  if (!config_.electrical) return 0.0;
+  double wheel = 0;
+  for (const Axle& ax : axles_) wheel += ax.out.airgap_power * config_.drive.gear_efficiency;
+  const MultibodyElectricalConfig& el = *config_.electrical;
+  return wheel / el.efficiency + el.auxiliary_power;
+}
+
+double MultibodyDrives::pantographCurrent(std::size_t k) const {
+  if (!config_.electrical || collecting_[k] == 0.0) return 0.0;
+  double n = 0;
+  for (double c : collecting_) n += c;
+  return pantographPower() / (n * config_.electrical->nominal_voltage);
+}
+
+double MultibodyDrives::dcVoltage() const {
+  return config_.electrical ? std::sqrt(2.0 * dc_energy_ / config_.electrical->dc_capacitance) : 0.0;
+}
+
+double MultibodyDrives::updateSupply(double t, double h) {
+  if (!config_.electrical) return traction_factor_ = 1.0;
+  const MultibodyElectricalConfig& el = *config_.electrical;
+  bool any = false;
+  for (std::size_t k = 0; k < collecting_.size(); ++k) {
+    bool on = contact_[k] != 0.0;
+    for (const ContactLoss& c : el.contact_loss)
+      if (c.pantograph == static_cast<int>(k) && t >= c.from && t < c.to) on = false;
+    collecting_[k] = on ? 1.0 : 0.0;
+    if (!on) lost_[k] += h;
+    any = any || on;
+  }
+  // Collecting: the 4QC holds the link full. Without: the link alone feeds the inverters and the
+  // auxiliaries over the step (the power of the step's start: the drives' torques change with
+  // the torque lag, much slower than a macro step), Ė = −P, down to its minimum voltage.
+  const double e_full = 0.5 * el.dc_capacitance * el.dc_voltage * el.dc_voltage;
+  const double e_min = 0.5 * el.dc_capacitance * el.dc_min_voltage * el.dc_min_voltage;
+  if (any)
+    dc_energy_ = e_full;
+  else if (dc_energy_ > e_min)
+    dc_energy_ = std::max(e_min, dc_energy_ - pantographPower() * h);
+  traction_factor_ = any || dc_energy_ > e_min ? 1.0 : 0.0;
+  return traction_factor_;
+}
+
 void MultibodyDrives::initialize(double speed) {
+  if (config_.electrical) {
+    const MultibodyElectricalConfig& el = *config_.electrical;
+    contact_.assign(el.pantographs.size(), 1.0);
+    collecting_ = contact_;
+    lost_.assign(el.pantographs.size(), 0.0);
+    dc_energy_ = 0.5 * el.dc_capacitance * el.dc_voltage * el.dc_voltage;
+  }
+  traction_factor_ = 1.0;
   for (std::size_t a = 0; a < axles_.size(); ++a) traction::mountedDriveInitialState(config_.drive, speed / r0_, y_.data() + a * traction::kMountedStride);
   std::fill(dy_.begin(), dy_.end(), 0.0), std::fill(dy_prev_.begin(), dy_prev_.end(), 0.0);
   std::fill(e_.begin(), e_.end(), 0.0), std::fill(de_.begin(), de_.end(), 0.0), std::fill(de_prev_.begin(), de_prev_.end(), 0.0);
@@ -144,6 +196,10 @@ void MultibodyDrives::saveState(StateArchive& a, const std::string& p) const {
     out.insert(out.end(), {ax.out.motor_torque, ax.out.coupling_torque, ax.out.axle_torque, ax.out.airgap_power, ax.out.gear_loss,
                            ax.out.coupling_loss, ax.out.electrical_power, ax.out.torque_reference, ax.slip_speed, ax.creep_force});
   a.putReals(p + "outputs", out);
+  if (config_.electrical) {
+    a.putReals(p + "contact", contact_), a.putReals(p + "collecting", collecting_), a.putReals(p + "contact_lost", lost_);
+    a.putReals(p + "supply", std::vector<double>{dc_energy_, traction_factor_});
+  }
 }
 
 void MultibodyDrives::loadState(const StateArchive& a, const std::string& p) {
@@ -158,6 +214,11 @@ void MultibodyDrives::loadState(const StateArchive& a, const std::string& p) {
     Axle& ax = axles_[k];
     ax.out.motor_torque = x[0], ax.out.coupling_torque = x[1], ax.out.axle_torque = x[2], ax.out.airgap_power = x[3], ax.out.gear_loss = x[4];
     ax.out.coupling_loss = x[5], ax.out.electrical_power = x[6], ax.out.torque_reference = x[7], ax.slip_speed = x[8], ax.creep_force = x[9];
+  }
+  if (config_.electrical) {
+    get("contact", contact_), get("collecting", collecting_), get("contact_lost", lost_);
+    const auto& s = a.reals(p + "supply", 2);
+    dc_energy_ = s[0], traction_factor_ = s[1];
   }
 }
 

@@ -12,6 +12,7 @@
 // The drives' states (kMountedStride per motored axle) and their energy integrals advance with
 // Zhai's first-order rule, in the cars' step, like the cars' own internal states; they are in
 // the train's checkpoint.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,54 @@ struct DrivenCarType {
   }
 };
 
+// A prescribed loss of contact of one pantograph (an interval of time), e.g. to study the
+// current interruption without a catenary model.
+struct ContactLoss {
+  int pantograph = 0;  // index in electrical.pantographs
+  double from = 0.0;   // s
+  double to = 0.0;     // s
+
+  template <class V>
+  void visit(V& v) {
+    v.required("pantograph", pantograph, {"-", "Pantograph index in electrical.pantographs (0 = first)"}, schema::atLeast(0));
+    v.required("from", from, {"s", "Start of the loss of contact"});
+    v.required("to", to, {"s", "End of the loss of contact"});
+    v.check(to > from, "to", "must be greater than from");
+  }
+};
+
+// The train's electrical side as far as the drives feel it: the pantographs it collects by, the
+// DC link that carries the inverters through a loss of contact (shared/reference/
+// traction_power.md §11.3: hold-up C(U_dc² − U_min²)/(2P)), and the pantograph power
+// P = P_wheel/η + P_aux (the longitudinal train's definition) at the nominal voltage.
+struct MultibodyElectricalConfig {
+  double efficiency = 0.85;         // -, pantograph to wheel [seen: a planning model's 0.85]
+  double auxiliary_power = 2.0e5;   // W [chosen]
+  double nominal_voltage = 25.0e3;  // V RMS
+  double dc_capacitance = 0.06;     // F, all DC links of the train [chosen: 10 mF per motor car, 6 motor cars]
+  double dc_voltage = 3000.0;       // V
+  double dc_min_voltage = 2700.0;   // V, the inverters stop below it
+  std::vector<traction::PantographPlace> pantographs;
+  std::vector<ContactLoss> contact_loss;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("efficiency", efficiency, {"-", "Efficiency pantograph to wheel (transformer, converters, motor, gear)"}, s::Range{0.0, 1.0, true, false});
+    v.optional("auxiliary_power", auxiliary_power, {"W", "Auxiliary power of the train"}, s::nonNegative());
+    v.optional("nominal_voltage", nominal_voltage, {"V", "Supply voltage (RMS) at the pantographs"}, s::positive());
+    v.optional("dc_capacitance", dc_capacitance, {"F", "DC-link capacitance of the train"}, s::positive());
+    v.optional("dc_voltage", dc_voltage, {"V", "DC-link voltage while collecting"}, s::positive());
+    v.optional("dc_min_voltage", dc_min_voltage, {"V", "DC-link voltage below which traction stops"}, s::positive());
+    v.list("pantographs", pantographs, {"", "Collecting pantographs (car, offset)"}, 1);
+    v.list("contact_loss", contact_loss, {"", "Prescribed losses of contact (pantograph, from, to): no current, the DC link carries the drives until its minimum voltage"});
+    v.check(dc_min_voltage < dc_voltage, "dc_min_voltage", "must be below dc_voltage");
+    bool ok = true;
+    for (const ContactLoss& c : contact_loss) ok = ok && c.pantograph < static_cast<int>(pantographs.size());
+    v.check(ok, "contact_loss", "names a pantograph beyond electrical.pantographs");
+  }
+};
+
 struct MultibodyTractionConfig {
   std::vector<DrivenCarType> car_types;
   traction::DriveConfig drive;
@@ -51,6 +100,7 @@ struct MultibodyTractionConfig {
   traction::DriverConfig driver;
   double friction_scale = 1.0;                           // -, on the contact's friction outside the sections
   std::vector<traction::AdhesionSection> low_adhesion;   // friction scales by chainage
+  std::optional<MultibodyElectricalConfig> electrical;   // absent: an ideal supply, always collecting
 
   template <class V>
   void visit(V& v) {
@@ -64,6 +114,7 @@ struct MultibodyTractionConfig {
     v.optional("friction_scale", friction_scale, {"-", "Factor on the wheel-rail contact's friction outside the low-adhesion sections"},
                schema::between(0.0, 1.0));
     v.list("low_adhesion", low_adhesion, {"", "Low-adhesion sections: chainage ranges with a factor on the contact's friction (each wheelset reads its own chainage)"});
+    v.optionalSection("electrical", electrical, {"", "Pantographs, DC link and losses of contact (absent: an ideal supply)"});
     bool motors = false;
     for (const DrivenCarType& c : car_types) motors = motors || c.motored_axles > 0;
     v.check(motors, "car_types", "no car type has motored_axles > 0");
@@ -117,10 +168,28 @@ class MultibodyDrives {
   double creepDissipation(std::size_t car) const { return e_[axles_.size() * kEnergyStride + car]; }
   double storedEnergy() const;  // Σ ½J_mω_m² + ½k_cφ²
 
+  // The electrical side, once per macro step from t to t + h (no electrical section: always
+  // 1): which pantographs collect (the coupling's flag and the prescribed losses of contact),
+  // the DC link's energy (full while any collects, drawn down by the pantograph power while
+  // none does), the time each has been without contact. Returns the factor on the torque
+  // command (0 once the DC link is below its minimum voltage).
+  double updateSupply(double t, double h);
+  // Set by a coupling from the pantograph–catenary contact (contact force > 0); default true.
+  void setCollecting(std::size_t pantograph, bool on) { contact_[pantograph] = on ? 1.0 : 0.0; }
+  std::size_t pantographCount() const { return collecting_.size(); }
+  bool collecting(std::size_t k) const { return collecting_[k] != 0.0; }
+  double pantographCurrent(std::size_t k) const;  // A RMS, 0 without contact
+  double pantographPower() const;                 // W drawn by the train now (P_wheel/η + P_aux)
+  double dcVoltage() const;                       // V, from the DC link's energy
+  double contactLossTime(std::size_t k) const { return lost_[k]; }  // s without contact since the start
+  double tractionFactor() const { return traction_factor_; }
+
   void saveState(StateArchive& a, const std::string& prefix) const;
   void loadState(const StateArchive& a, const std::string& prefix);
 
  private:
+  std::vector<double> contact_, collecting_, lost_;  // per pantograph: coupling flag, collecting now, time lost (s)
+  double dc_energy_ = 0, traction_factor_ = 1;
   MultibodyTractionConfig config_;
   std::vector<vehicle::Car*> cars_;
   std::vector<Axle> axles_;

@@ -195,7 +195,8 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
   }
   std::size_t rows = 1;
   for (const auto& car : cars_) rows = std::max(rows, vehicle::carSeriesRowSize(car->model()));
-  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->axleCount() : std::size_t{0}}), 0.0);
+  const std::size_t pantographs = c.traction && c.traction->electrical ? c.traction->electrical->pantographs.size() : 0;
+  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->axleCount() : std::size_t{0}, pantographs}), 0.0);
   if (c.scheme == MultibodyScheme::kMonolithic) {
     whole_ = std::make_unique<WholeTrainSystem>(*this);
     OdeSettings o;
@@ -502,7 +503,7 @@ void MultibodyTrain::updateFrameMotion(double t, double h) {
     // explicit step per macro step; the torque command is held over the step.
     const double step = std::clamp((target - notch_) / 0.1, -drives_->notchRate(), drives_->notchRate()) * h;
     notch_ = std::abs(step) < std::abs(target - notch_) ? notch_ + step : target;
-    torque_command_ = drives_->torqueCommand(notch_, V);
+    torque_command_ = drives_->torqueCommand(notch_, V) * drives_->updateSupply(t, h);
   }
 }
 
@@ -579,6 +580,14 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
     s.motor_speed = out.declare({q + "motor_speed", "rad/s", "Motor speed", axles});
     s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy",
                             {"airgap", "losses", "wheel_work", "creep_dissipation", "stored"}});
+    if (drives_->config().electrical.has_value()) {
+      std::vector<std::string> pans;
+      for (std::size_t k = 0; k < drives_->pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
+      s.supply = out.declare({q + "supply", "SI", "Pantograph power of the train (W), DC-link voltage (V), factor on the torque command (-)",
+                              {"pantograph_power", "dc_voltage", "traction_factor"}});
+      s.current = out.declare({q + "pantograph_current", "A", "Current through each pantograph (RMS at the nominal voltage; 0 without contact)", pans});
+      s.contact_loss = out.declare({q + "contact_loss", "%", "Share of the time since the start each pantograph has been without contact (EN 50317-like percentage of loss)", pans});
+    }
   }
   std::vector<std::string> ends;
   for (std::size_t e = 0; e < ends_.size(); ++e) ends.push_back(std::to_string(e + 1) + "-" + std::to_string(e + 2));
@@ -615,6 +624,16 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
       e[0] += d.energy(a, MultibodyDrives::kAirgap), e[1] += d.energy(a, MultibodyDrives::kLosses), e[2] += d.energy(a, MultibodyDrives::kWheelWork);
     for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i);
     out.record(traction_series_.energy, std::span<const double>(e, 5));
+    if (drives_->config().electrical.has_value()) {
+      const double r[3] = {d.pantographPower(), d.dcVoltage(), d.tractionFactor()};
+      out.record(traction_series_.supply, std::span<const double>(r, 3));
+      const std::size_t np = d.pantographCount();
+      const double elapsed = t_ - t0_;
+      for (std::size_t k = 0; k < np; ++k) row_[k] = d.pantographCurrent(k);
+      out.record(traction_series_.current, std::span<const double>(row_.data(), np));
+      for (std::size_t k = 0; k < np; ++k) row_[k] = elapsed > 0.0 ? 100.0 * d.contactLossTime(k) / elapsed : 0.0;
+      out.record(traction_series_.contact_loss, std::span<const double>(row_.data(), np));
+    }
   }
   if (ends_.empty()) return;
   auto put = [&](int series, auto value) {

@@ -141,6 +141,10 @@ struct MultibodyTrainConfig {
         if (!found && unknown.empty()) unknown = t.name;
       }
       v.check(unknown.empty(), "traction.car_types", "'" + unknown + "' is not a car type of multibody_train.car_types");
+      bool cars_exist = true;
+      if (traction->electrical)
+        for (const traction::PantographPlace& p : traction->electrical->pantographs) cars_exist = cars_exist && p.car < static_cast<int>(formation.size());
+      v.check(cars_exist, "traction.electrical.pantographs", "a pantograph names a car beyond the formation (cars are 0 .. count-1 from the lead)");
     }
     v.check(partitions <= static_cast<int>(formation.size()), "partitions", "cannot exceed the number of cars");
     v.check(held_car < static_cast<int>(formation.size()), "held_car", "must be a car of the formation (0 .. count-1)");
@@ -252,6 +256,7 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   int frame_series_ = -1;
   struct TractionSeries {
     int motor_torque = -1, axle_torque = -1, reference = -1, slip_factor = -1, slip_speed = -1, creep_force = -1, motor_speed = -1, energy = -1;
+    int supply = -1, current = -1, contact_loss = -1;
   } traction_series_;
   std::vector<std::unique_ptr<vehicle::CarModel>> models_;  // one per car type (+ the held car's)
   std::vector<std::unique_ptr<vehicle::Car>> cars_;

@@ -359,3 +359,69 @@ TEST(MultibodyTraction, RestartAndThreadsGiveBitwiseTheSameResults) {
   for (const auto& [key, values] : one.allReals())
     if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
 }
+
+// (f) Loss of contact (traction_power.md §11.3, §12.12): while the only pantograph has no
+// contact its current is zero and the DC link alone feeds the drives and auxiliaries, Ė = −P;
+// a loss shorter than the hold-up C(U_dc² − U_min²)/(2P) leaves the torque alone, a longer one
+// cuts the torque command when the link reaches its minimum voltage, and the torque source falls
+// with its time constant (T = T0 e^(−t/τ)); contact back restores it. The loss is reported as the
+// share of the time without contact.
+TEST(MultibodyTraction, ContactLossCutsCurrentAndTorqueAfterTheDcLinkHoldUp) {
+  const std::string el =
+      "  electrical:\n    pantographs: [{car: 0}]\n"
+      "    contact_loss: [{pantograph: 0, from: 1.0, to: 1.02}, {pantograph: 0, from: 1.5, to: 1.7}]\n";
+  MultibodyTrain train("multibody_train", trainConfig(oneMotorCar(4.0e4, el)), fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const MultibodyDrives& d = *train.drives();
+  const auto& e = *d.config().electrical;
+  const double h = 1e-3;
+  run(train, 0.0, 1.0);
+  const double T0 = d.axle(0).out.motor_torque;
+  EXPECT_NEAR(d.pantographCurrent(0), d.pantographPower() / e.nominal_voltage, 1e-9 * d.pantographPower() / e.nominal_voltage);
+  double t_cut = -1, min_short = 1e30;
+  for (long k = 1000; k < 1500; ++k) {
+    train.advance(static_cast<double>(k) * h, h);
+    const double t = static_cast<double>(k + 1) * h;
+    if (t > 1.0 && t <= 1.02) {
+      EXPECT_EQ(d.pantographCurrent(0), 0.0);
+    }
+    min_short = std::min(min_short, d.tractionFactor());
+  }
+  EXPECT_EQ(min_short, 1.0);  // 20 ms < the hold-up: no dip
+  const double P0 = d.pantographPower();  // the power the link will feed (constant torque: it rises with the speed by < 1e-3 over 30 ms)
+  const double hold = e.dc_capacitance * (e.dc_voltage * e.dc_voltage - e.dc_min_voltage * e.dc_min_voltage) / (2.0 * P0);
+  std::printf("P %.4g W, hold-up %.2f ms\n", P0, 1e3 * hold);
+  std::vector<double> torque;
+  for (long k = 1500; k < 2000; ++k) {
+    train.advance(static_cast<double>(k) * h, h);
+    const double t = static_cast<double>(k) * h;  // the step's start, where the supply was updated
+    if (t >= 1.5 && t < 1.7) {
+      EXPECT_EQ(d.pantographCurrent(0), 0.0);
+    }
+    if (t_cut < 0 && d.tractionFactor() == 0.0) t_cut = t;
+    torque.push_back(d.axle(0).out.motor_torque);
+  }
+  std::printf("traction cut at %.4f s (hold-up from 1.5 s: %.4f s)\n", t_cut, 1.5 + hold);
+  // The link is drawn per macro step ahead (the step's energy at its start): traction stops at
+  // the start of the step in which the link would pass its minimum, within one step before
+  // the hold-up (the power rises with the speed by < 1e-3 over it).
+  EXPECT_GT(t_cut, 1.5 + hold - h - 1e-3 * hold);
+  EXPECT_LE(t_cut, 1.5 + hold + 1e-3 * hold);
+  // The torque from the cut (its command zero from the step starting at t_cut) falls as
+  // e^(−t/τ); the drives' rates take the new command from their next evaluation, so the fall
+  // starts up to one car step (0.25 ms) late: e^(−t/τ) ≤ T/T_cut ≤ e^(−(t − 0.25 ms)/τ), after τ and 3τ
+  // (Zhai's rule on the lag itself: (h/τ)² ≈ 6e-4, the 1e-3 margin).
+  const std::size_t i0 = static_cast<std::size_t>(std::lround((t_cut - 1.5) / h));
+  const double T_cut = torque[i0 - 1], tau = d.config().drive.torque_time_constant, late = 2.5e-4;
+  for (int n : {10, 30}) {
+    const double r = torque[i0 - 1 + static_cast<std::size_t>(n)] / T_cut, t = n * h;
+    std::printf("after %.0f ms: T/T_cut %.5f (e^-t/tau %.5f)\n", 1e3 * t, r, std::exp(-t / tau));
+    EXPECT_GE(r, std::exp(-t / tau) * (1.0 - 1e-3));
+    EXPECT_LE(r, std::exp(-(t - late) / tau) * (1.0 + 1e-3));
+  }
+  EXPECT_NEAR(T_cut, T0, 1e-3 * T0);
+  // Contact back at 1.7 s: the link recharges, the torque returns to its command.
+  EXPECT_EQ(d.tractionFactor(), 1.0);
+  EXPECT_NEAR(d.axle(0).out.motor_torque, T0, 1e-3 * T0);
+  EXPECT_NEAR(d.contactLossTime(0), 0.02 + 0.2, 1e-9);  // 11 % of the 2 s
+}
