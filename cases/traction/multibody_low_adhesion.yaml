@@ -1,10 +1,10 @@
 # The 8-car CRH380A-like EMU of multibody cars under full traction at 72 km/h running onto a
-# 50 m low-adhesion section (the contact's friction x 0.25, wet rail with contamination
-# [chosen]) at chainage 210-260 m: each wheelset reads the friction at its own chainage, so the
-# slip events travel down the train car by car; the anti-slip controller of every motored axle
-# cuts its torque when its slip passes 0.4 m/s and ramps it back. Demand 216 kN = 0.052 of the
-# weight overall, 0.135 of each motored axle's load: more than Polach's wet-scaled law carries
-# (~0.8 x 0.12 at the controlled slip).
+# 50 m low-adhesion section (the contact's friction x 0.1: contaminated rail, leaves [chosen])
+# at chainage 210-260 m: each wheelset reads the friction at its own chainage, so the slip
+# events travel down the train car by car; the anti-slip controller of every motored axle cuts
+# its torque when its slip passes 0.4 m/s and ramps it back. Demand 216 kN / 24 axles = 9.0 kN,
+# 0.069 of a motored axle's 130 kN: more than the scaled Polach law carries there (μ(w) 0.048 at
+# 0.4 m/s slip, ~0.8 of it at the controlled creep: ~5 kN).
 case:
   name: multibody_low_adhesion
   description: 8-car multibody EMU under full traction over a low-adhesion section, anti-slip on every motored axle
@@ -40,7 +40,7 @@ multibody_train:
     include: ../library/traction_crh380a_multibody.yaml
     driver: {mode: notch_time, at: [0.0], notch: [1.0], jerk_limit: 2.0}
     low_adhesion:
-      - {from: 210.0, to: 260.0, friction_scale: 0.25}
+      - {from: 210.0, to: 260.0, friction_scale: 0.1}
 wheel_rail:
   wheel_profile: ../library/profiles/MBench_S1002_v3.prw
   rail_profile: ../library/profiles/MBench_UIC60_v3.prr

@@ -1,4 +1,4 @@
-# expect: X
+# expect: multibody_traction_braking_notch.yaml:16:13: multibody_train.traction.driver: the multibody train's driver takes traction notches (>= 0, modes notch_time or notch_chainage): braking and the target-speed controller are not modelled here
 case:
   name: broken
 simulation:

@@ -1,4 +1,4 @@
-# expect: X
+# expect: multibody_traction_gear_ratio.yaml:16:19: multibody_train.traction.drive.gear_ratio: must be > 0, got 0
 case:
   name: broken
 simulation:

@@ -1,4 +1,4 @@
-# expect: X
+# expect: multibody_traction_motor_on_trailer.yaml:18:24: multibody_train.traction.car_types[1].motored_axles: a trailer car cannot carry traction motors (kind: trailer)
 case:
   name: broken
 simulation:

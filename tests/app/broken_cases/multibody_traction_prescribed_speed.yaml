@@ -1,4 +1,4 @@
-# expect: X
+# expect: multibody_traction_prescribed_speed.yaml:9:3: multibody_train.longitudinal_motion: traction needs longitudinal_motion: free (the drives decide the speed)
 case:
   name: broken
 simulation:

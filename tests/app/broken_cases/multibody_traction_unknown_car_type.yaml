@@ -1,4 +1,4 @@
-# expect: X
+# expect: multibody_traction_unknown_car_type.yaml:14:16: multibody_train.traction.car_types: 'power_car' is not a car type of multibody_train.car_types
 case:
   name: broken
 simulation:
