@@ -49,6 +49,7 @@ void mountedDriveDerivative(const DriveConfig& c, const double* y, const Mounted
   o.airgap_power = o.motor_torque * wm;
   o.gear_loss = pinion_power - o.axle_torque * ww;
   o.coupling_loss = c.coupling_damping * rel * rel;
+  o.reaction_torque = -(o.axle_torque + (o.motor_torque - tc));
   if (dy) {
     dy[kMountedCouplingTwist] = rel;
     dy[kMountedMotorSpeed] = (o.motor_torque - tc) / c.rotor_inertia;

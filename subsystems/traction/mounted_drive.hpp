@@ -37,7 +37,10 @@ struct MountedDriveInputs {
 struct MountedDriveOutputs {
   double motor_torque;     // T_e, N·m
   double coupling_torque;  // T_c, N·m
-  double axle_torque;      // N·m on the wheelset (+ driving it forward); −axle_torque on the bogie frame
+  double axle_torque;      // N·m on the wheelset (+ driving it forward)
+  // N·m on the bogie frame: what stator and gear housing take, −(T_axle + J_m ω̇_m) — the drive
+  // unit's balance with its rotor's spin-up (the pinion's inertia is in neither).
+  double reaction_torque;
   double airgap_power;     // W, T_e ω_m
   double gear_loss, coupling_loss;  // W, ≥ 0
   double electrical_power; // W, dq: (3/2)(u_d i_d + u_q i_q); torque source: T_e ω_m

@@ -159,7 +159,7 @@ void MultibodyDrives::applyLoads(std::size_t i, double torque_command) {
     evaluateAxle(a, torque_command, nullptr);
     const Axle& ax = axles_[a];
     c.externalLoad()[static_cast<std::size_t>(ax.body)][4] += ax.out.axle_torque;
-    c.externalLoad()[static_cast<std::size_t>(ax.bogie)][4] -= ax.out.axle_torque;
+    c.externalLoad()[static_cast<std::size_t>(ax.bogie)][4] += ax.out.reaction_torque;
   }
 }
 
@@ -175,7 +175,7 @@ void MultibodyDrives::rates(std::size_t i, double torque_command) {
     double* de = de_.data() + a * kEnergyStride;
     de[kAirgap] = ax.out.airgap_power;
     de[kLosses] = ax.out.gear_loss + ax.out.coupling_loss;
-    de[kWheelWork] = ax.out.axle_torque * (ww - v(6 * ax.bogie + 4));
+    de[kWheelWork] = ax.out.axle_torque * ww + ax.out.reaction_torque * v(6 * ax.bogie + 4);
   }
   double dissipation = 0;
   for (const vehicle::WheelsetForces& f : c.workspace().contact) dissipation -= f.wheel[0].creep_power + f.wheel[1].creep_power;
@@ -194,7 +194,8 @@ void MultibodyDrives::saveState(StateArchive& a, const std::string& p) const {
   std::vector<double> out;
   for (const Axle& ax : axles_)
     out.insert(out.end(), {ax.out.motor_torque, ax.out.coupling_torque, ax.out.axle_torque, ax.out.airgap_power, ax.out.gear_loss,
-                           ax.out.coupling_loss, ax.out.electrical_power, ax.out.torque_reference, ax.slip_speed, ax.creep_force});
+                           ax.out.coupling_loss, ax.out.electrical_power, ax.out.torque_reference, ax.slip_speed, ax.creep_force,
+                           ax.out.reaction_torque});
   a.putReals(p + "outputs", out);
   if (config_.electrical) {
     a.putReals(p + "contact", contact_), a.putReals(p + "collecting", collecting_), a.putReals(p + "contact_lost", lost_);
@@ -208,12 +209,13 @@ void MultibodyDrives::loadState(const StateArchive& a, const std::string& p) {
     x.assign(r.begin(), r.end());
   };
   get("y", y_), get("dy", dy_), get("dy_prev", dy_prev_), get("energy", e_), get("denergy", de_), get("denergy_prev", de_prev_);
-  const auto& out = a.reals(p + "outputs", static_cast<std::int64_t>(10 * axles_.size()));
+  const auto& out = a.reals(p + "outputs", static_cast<std::int64_t>(11 * axles_.size()));
   for (std::size_t k = 0; k < axles_.size(); ++k) {
-    const double* x = out.data() + 10 * k;
+    const double* x = out.data() + 11 * k;
     Axle& ax = axles_[k];
     ax.out.motor_torque = x[0], ax.out.coupling_torque = x[1], ax.out.axle_torque = x[2], ax.out.airgap_power = x[3], ax.out.gear_loss = x[4];
     ax.out.coupling_loss = x[5], ax.out.electrical_power = x[6], ax.out.torque_reference = x[7], ax.slip_speed = x[8], ax.creep_force = x[9];
+    ax.out.reaction_torque = x[10];
   }
   if (config_.electrical) {
     get("contact", contact_), get("collecting", collecting_), get("contact_lost", lost_);

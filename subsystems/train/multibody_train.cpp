@@ -572,7 +572,8 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
     const std::string q = p + "traction/";
     auto& s = traction_series_;
     s.motor_torque = out.declare({q + "motor_torque", "N*m", "Motor air-gap torque T_e", axles});
-    s.axle_torque = out.declare({q + "axle_torque", "N*m", "Torque of the gear on the wheelset (its reaction on the bogie frame)", axles});
+    s.axle_torque = out.declare({q + "axle_torque", "N*m", "Torque of the gear on the wheelset", axles});
+    s.reaction = out.declare({q + "reaction_torque", "N*m", "Torque of the drive unit on the bogie frame, -(axle torque + rotor spin-up)", axles});
     s.reference = out.declare({q + "torque_reference", "N*m", "Torque command after the anti-slip factor", axles});
     s.slip_factor = out.declare({q + "slip_factor", "-", "Anti-slip torque factor", axles});
     s.slip_speed = out.declare({q + "slip_speed", "m/s", "Wheelset circumferential speed minus its speed over the rail", axles});
@@ -614,6 +615,7 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
     const MultibodyDrives& d = *drives_;
     put(traction_series_.motor_torque, [&](std::size_t a) { return d.axle(a).out.motor_torque; });
     put(traction_series_.axle_torque, [&](std::size_t a) { return d.axle(a).out.axle_torque; });
+    put(traction_series_.reaction, [&](std::size_t a) { return d.axle(a).out.reaction_torque; });
     put(traction_series_.reference, [&](std::size_t a) { return d.axle(a).out.torque_reference; });
     put(traction_series_.slip_factor, [&](std::size_t a) { return d.state(a)[traction::kMountedSlipFactor]; });
     put(traction_series_.slip_speed, [&](std::size_t a) { return d.axle(a).slip_speed; });

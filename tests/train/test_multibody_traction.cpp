@@ -194,9 +194,9 @@ TEST(MultibodyTraction, AntiSlipHoldsTheCreepNearItsSetPointOnLowAdhesion) {
 // geometry: the forces the carbody puts on the frame — traction rod (7.882 MN/m), the air
 // springs' shear (168.9 kN/m each) and vertical load P, the yaw dampers (the rest of the
 // longitudinal force) — at the midpoints of their deflected ends (the car model's rule), the
-// d'Alembert forces of frame and wheelsets and the wheelsets' spin-up 2 J a/r0, the wheelsets'
-// net vertical load at their displaced places:
-//   a_s (Q_lead − Q_trail) = Σ_interfaces (z F_x − x F_z) − Σ z m a − 2 J a/r0 − Σ_w δ_w (Q_w − m_w g).
+// d'Alembert forces of frame and wheelsets and the spin-up of wheelsets and motor rotors
+// 2 (J_w + i J_m) a/r0, the wheelsets' net vertical load at their displaced places:
+//   a_s (Q_lead − Q_trail) = Σ_interfaces (z F_x − x F_z) − Σ z m a − 2 (J_w + i J_m) a/r0 − Σ_w δ_w (Q_w − m_w g).
 // Leading axle unloaded by X = −(Q_lead − Q_trail)/2 — the sheet's ±2.8 kN for 18.6 kN per
 // bogie through a 0.38 m rod is the first term alone (h F_sec / wheelbase, printed).
 TEST(MultibodyTraction, TractionTransfersAxleLoadAsTheBogieMomentBalanceGives) {
@@ -255,9 +255,11 @@ TEST(MultibodyTraction, TractionTransfersAxleLoadAsTheBogieMomentBalanceGives) {
         if (d.elements[e].lower == frame && d.elements[e].law.type == vehicle::ElementType::kAirSpring) P += car.workspace().element_force[e];
       double M = F_rod * zmid(0.3975, 0.38) + F_as * zmid(1.0, 0.8) + F_yaw * zmid(0.415, 0.415) + P * xmid(1.0, 0.8);
       M -= m_f * a * (hb + q(6 * frame + 2));
+      const auto& dc = train.drives()->config().drive;
       for (int w : {wl, wt}) {
         const int body = 3 + w;
-        M -= m_w * a * (b[3].height + q(6 * body + 2)) + J * a / r0;
+        // The wheelset's and its motor rotor's spin-up (the rotor turns i times faster, on the frame).
+        M -= m_w * a * (b[3].height + q(6 * body + 2)) + J * a / r0 + dc.rotor_inertia * dc.gear_ratio * a / r0;
         const auto& f = car.workspace().contact[static_cast<std::size_t>(w)];
         M -= (q(6 * body) - q(6 * frame)) * (f.wheel[0].force[2] + f.wheel[1].force[2] - m_w * g);
       }
