@@ -551,6 +551,10 @@ struct CaseConfig {
             "with vehicle.integrator.method zhai, simulation.macro_step must be a multiple of vehicle.integrator.step");
     v.check(!multibody_train || multibody_train->scheme == train::MultibodyScheme::kMonolithic || multiple(H, multibody_train->integrator.step),
             "multibody_train", "with scheme cyclic, simulation.macro_step must be a multiple of multibody_train.integrator.step");
+    // The track's sliding window, its deck-wind switch and its slabs + girders, which run beside
+    // the cars (core Scheduler), read the cars' positions as a function of time only.
+    v.check(!track || !multibody_train || multibody_train->longitudinal_motion == train::LongitudinalMotion::kPrescribed, "multibody_train",
+            "longitudinal_motion free (traction drives) is not available on a flexible track yet: the track follows a train at a prescribed speed");
     v.check(!bridge || multiple(checkpoint.segment, couplings.axle_loads.interval * H), "couplings",
             "checkpoint.segment must be a multiple of couplings.axle_loads.interval macro steps");
     v.check(!catenary || multiple(checkpoint.segment, couplings.pantograph_contact.interval * H), "couplings",
@@ -674,6 +678,8 @@ struct CaseConfig {
       }
       v.check(!vehicle || vehicle->deceleration == 0.0, (key + ".car").c_str(),
               "a pantograph runs at constant speed: vehicle.deceleration must be 0 with a pantograph on the car");
+      v.check(!multibody_train || multibody_train->longitudinal_motion == train::LongitudinalMotion::kPrescribed, (key + ".car").c_str(),
+              "a pantograph runs at constant speed: multibody_train.longitudinal_motion must be prescribed with a pantograph on a car");
       bool straight = line && line->alignment.vertical.empty();
       if (line)
         for (const auto& e : line->alignment.elements) straight = straight && e.type == line::AlignmentElementType::kStraight;
