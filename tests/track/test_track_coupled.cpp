@@ -645,7 +645,9 @@ TEST(TrackCoupled, BrakingForceOfAStandingAxleOnTheViaductReachesTheFixedBearing
     if (per_support) per_support->assign(b.spanCount() + 1, 0.0);
     for (std::size_t k = 0; k < b.bearingCount(); ++k) {
       const double f = b.bearingLongitudinalForce(k, q.tail(b.dofCount()));
-      if (!b.bearingFixed(k)) EXPECT_EQ(f, 0.0);  // sliding: frictionless
+      if (!b.bearingFixed(k)) {
+        EXPECT_EQ(f, 0.0);  // sliding: frictionless
+      }
       sum += f;
       if (per_support) (*per_support)[b.bearingSupport(k)] += f;
     }
