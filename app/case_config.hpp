@@ -26,6 +26,7 @@
 #include "subsystems/train/longitudinal_train.hpp"
 #include "subsystems/train/multibody_train.hpp"
 #include "subsystems/line/alignment.hpp"
+#include "subsystems/line/line_sections.hpp"
 #include "subsystems/line/track_irregularity.hpp"
 #include "subsystems/moving_loads/moving_sprung_masses.hpp"
 #include "subsystems/pantograph/pantograph_config.hpp"
@@ -95,11 +96,19 @@ struct OutputConfig {
   // level 4 (a 5 s one-car run: 1.84 vs 1.83 MB) at about half its CPU time (zlib was 17 % of
   // that run's instructions at level 4; docs/performance.md).
   int compression = 1;
+  // Long runs: the time series only over a time window and/or while the lead car is in a
+  // chainage range (empty = everywhere); the per-km statistics cover the whole run.
+  std::vector<double> series_window;  // s: [start, end]
+  std::vector<double> series_range;   // m: [from, to]
 
   template <class V>
   void visit(V& v) {
     namespace s = schema;
     v.optional("interval", interval, {"s", "Time between output rows (a multiple of simulation.macro_step)"}, s::positive());
+    v.optional("series_window", series_window, {"s", "[start, end]: write the time series only at these times (empty: the whole run); tables and per-km statistics always cover the whole run"});
+    v.optional("series_range", series_range, {"m", "[from, to]: write the time series only while the lead car's centre is in this chainage range (empty: everywhere; with series_window both must hold)"});
+    v.check(series_window.empty() || (series_window.size() == 2 && series_window[1] >= series_window[0]), "series_window", "needs [start, end] with end >= start");
+    v.check(series_range.empty() || (series_range.size() == 2 && series_range[1] >= series_range[0]), "series_range", "needs [from, to] with to >= from");
     v.optional("block_rows", block_rows, {"-", "Rows buffered per series before a block is written"}, s::between(16, 1 << 20));
     v.optional("compression", compression, {"-", "Deflate level of the result datasets after a byte shuffle (0 = none, 1 = fast, 9 = smallest)"}, s::between(0, 9));
     v.optionalSection("fields", fields, {"", "Deformed-shape snapshots over a time window, written as XDMF + HDF5 for ParaView"});
@@ -210,15 +219,36 @@ struct EarthquakeConfig {
   }
 };
 
-// The line the vehicle runs on: its geometry and, optionally, random track irregularities.
+// The line the vehicle runs on: its geometry, optionally random track irregularities, and the
+// line as users describe it (subsystems/line/line_sections.hpp): sections along the chainage with
+// their structures, irregularities and adhesion, and a speed profile. A whole line usually lives
+// in its own file (`line: {include: LINE.yaml}`); its sections may come from a CSV table
+// (`sections_table`, read into `sections` when the case is loaded: the effective case holds them).
 struct LineConfig {
   line::AlignmentConfig alignment;
   std::optional<line::IrregularityConfig> irregularity;
+  std::vector<line::LineSection> sections;
+  std::string sections_table;  // CSV file (relative to the case file); app/line_table.hpp
+  std::string sections_table_read;  // not a key: the table the sections were read from (for messages)
+  std::optional<line::SpeedProfile> speed_profile;
+  // 20 m [chosen]: a few of the shortest wavelengths of interest (1-120 m) and well under a car
+  // length, so a section's own irregularity starts within one bogie passage of its boundary
+  // without a step in the rails (a 1 mm step is 1.5 MN of Hertz force, vehicle/car.hpp).
+  double section_blend = 20.0;
 
   template <class V>
   void visit(V& v) {
+    namespace s = schema;
     v.section("alignment", alignment, {"", "Horizontal alignment (straights, transitions, curves with cant) and vertical profile"});
-    v.optionalSection("irregularity", irregularity, {"", "Random track irregularities (TB/T 3352 or German spectra, seeded); absent = perfect rails"});
+    v.optionalSection("irregularity", irregularity, {"", "Random track irregularities (TB/T 3352 or German spectra, seeded); absent = perfect rails. With sections: the sampling (spacing, wavelengths) and the irregularity of sections without their own (start and length then come from the sections)"});
+    v.list("sections", sections, {"", "The line along its chainage: consecutive sections (no gap, no overlap), each on one structure, with its own irregularity and adhesion if given"});
+    v.optional("sections_table", sections_table, {"-", "CSV table of the sections (columns from,to,structure,spans,girder,spectrum,seed,scale,friction_scale; spans as 'N*L' or 'L1 L2 ...'), relative to the case file; read into sections"});
+    v.optionalSection("speed_profile", speed_profile, {"", "Speed vs chainage (linear between points); a multibody train's speed must be the profile's over its run (it runs at one prescribed speed: hstsim split cuts a line where the speed changes)"});
+    v.optional("section_blend", section_blend, {"m", "Length of the raised-cosine join between the irregularities of neighbouring sections"}, s::nonNegative());
+    std::size_t at = 0;
+    const std::string e = line::sectionsError(sections, &at);
+    const std::string where = "sections[" + std::to_string(at) + "].from";  // the section that does not join
+    v.check(e.empty(), where.c_str(), e);
   }
 };
 
@@ -435,7 +465,28 @@ struct CaseConfig {
       for (const auto& ct : multibody_train->car_types) radius = radius && std::abs(ct.wheelset.height - wheel_rail->nominal_radius) <= 1e-3;
       v.check(radius, "multibody_train.car_types", "every car type's wheelset.height (the axle height) must equal wheel_rail.nominal_radius within 1 mm");
     }
-    if (multibody_train && line && line->irregularity) {
+    if (multibody_train && line && (!line->sections.empty() || line->speed_profile)) {
+      // The whole train's path over the run, car centres.
+      const auto& mt = *multibody_train;
+      double half = 0;
+      for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
+      const double s0 = mt.start - mt.car_spacing * static_cast<double>(mt.formation.size() - 1) + mt.speed * simulation.start_time - half;
+      const double s1 = mt.start + mt.speed * (simulation.start_time + simulation.duration) + half;
+      if (!line->sections.empty())
+        v.check(line->sections.front().from <= s0 && line->sections.back().to >= s1, "line.sections",
+                "the sections (" + line::detail::num(line->sections.front().from) + " .. " + line::detail::num(line->sections.back().to) +
+                    " m) must cover the wheels' path over the run (" + line::detail::num(s0) + " .. " + line::detail::num(s1) + " m)");
+      if (line->speed_profile) {
+        const line::SpeedProfile& p = *line->speed_profile;
+        const double lead0 = mt.start + mt.speed * simulation.start_time, lead1 = mt.start + mt.speed * (simulation.start_time + simulation.duration);
+        v.check(p.constantOver(lead0, lead1), "line.speed_profile",
+                "the speed profile changes between " + line::detail::num(lead0) + " and " + line::detail::num(lead1) +
+                    " m (the lead car's path): the multibody train runs at one prescribed speed; cut the run where the speed changes (hstsim split does)");
+        v.check(std::abs(p.at(lead0) - mt.speed) <= 1e-9 * mt.speed, "multibody_train.speed",
+                "must be the line's speed there: line.speed_profile gives " + line::detail::num(p.at(lead0)) + " m/s at " + line::detail::num(lead0) + " m");
+      }
+    }
+    if (multibody_train && line && line->irregularity && line->sections.empty()) {
       const auto& mt = *multibody_train;
       double half = 0;
       for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
@@ -448,7 +499,7 @@ struct CaseConfig {
             "vehicle.deceleration would stop the car before the end of the run (speed - deceleration * t must stay > 0)");
     v.check(!vehicle || !wheel_rail || std::abs(vehicle->car.wheelset.height - wheel_rail->nominal_radius) <= 1e-3, "vehicle",
             "vehicle.car.wheelset.height (the axle height) must equal wheel_rail.nominal_radius (the wheel radius at the profile origin) within 1 mm");
-    if (vehicle && line && line->irregularity) {
+    if (vehicle && line && line->irregularity && line->sections.empty()) {
       // The irregularity sample must cover every wheel's path over the run.
       const auto& ir = *line->irregularity;
       const double half = vehicle->car.bogie_semi_spacing + vehicle->car.semi_wheelbase;

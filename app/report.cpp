@@ -601,6 +601,35 @@ nlohmann::json trackReport(const io::ResultsReader& r, const Has& has) {
 }
 }  // namespace
 
+namespace {
+// The per-km and per-section tables of subsystems/line/line_statistics.hpp, one object per row
+// (its columns by name), with the limits the maxima are read against. The maxima are of the
+// unfiltered rows (the report's running_safety filters the full series at 20 Hz first), so a
+// km over a limit is a place to look at, not yet an exceedance by the standard's evaluation.
+nlohmann::json lineStatistics(const io::ResultsReader& r, bool sections) {
+  nlohmann::json out = {{"limits", {{"yq_max", 0.8}, {"unloading_max", 0.65}}},
+                        {"note", "maxima of the unfiltered output rows per car and km (car centre's chainage); limits: Y/Q 0.8, dQ/Q 0.65 (report running_safety)"}};
+  auto rows = [&](const std::string& path) {
+    const Eigen::MatrixXd m = r.read(path);
+    const std::vector<std::string> cols = r.columns(path);
+    nlohmann::json list = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+      nlohmann::json row = nlohmann::json::object();
+      for (std::size_t c = 0; c < cols.size(); ++c) row[cols[c]] = m(i, static_cast<Eigen::Index>(c));
+      list.push_back(std::move(row));
+    }
+    return list;
+  };
+  out["per_km"] = rows("statistics/per_km");
+  if (sections) out["per_section"] = rows("statistics/per_section");
+  double yq = 0, dq = 0;
+  for (const auto& row : out["per_km"]) yq = std::max(yq, row["yq_max"].get<double>()), dq = std::max(dq, row["unloading_max"].get<double>());
+  out["yq_max"] = yq;
+  out["unloading_max"] = dq;
+  return out;
+}
+}  // namespace
+
 nlohmann::json buildReport(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such results file");
   const io::ResultsReader r(path);
@@ -735,6 +764,15 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
           if (c["name"].get<std::string>() == "car_" + std::to_string(d["car_index"].get<int>())) c["running_safety"]["derailment"] = d;
     }
   }
+  // Tables are not series: whether the run wrote its statistics (a run without cars has none).
+  auto table = [&](const std::string& path) {
+    try {
+      return !r.columns(path).empty();
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  if (table("statistics/per_km")) j["line_statistics"] = lineStatistics(r, table("statistics/per_section"));
   if (has("longitudinal_train/car_speed")) j["longitudinal_train"] = longitudinalTrain(r);
   if (has("power_supply/substation_active_power")) j["power_supply"] = powerSupply(r);
   return j;

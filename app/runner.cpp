@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "app/line_table.hpp"
 #include "app/progress.hpp"
 #include "app/simulation.hpp"
 #include "hstsim/build_info.hpp"
@@ -126,6 +127,7 @@ class Run {
     sim_.scheduler().initialize();
     declareFields();
     sim_.scheduler().restore(archive);
+    sim_.loadStatistics(archive);
     results_->setAttribute("restarted_from", checkpoint.string());
     std::fprintf(stderr, "hstsim: continuing from %s (t = %.6g s)\n", checkpoint.c_str(), sim_.scheduler().time());
     return loop();
@@ -184,12 +186,25 @@ class Run {
   // band, so that a run can be checked and reproduced from its results alone.
   void describeInputs() {
     const line::TrackIrregularity* ir = sim_.irregularity();
-    if (!ir || !cfg_.line || !cfg_.line->irregularity) return;
-    const line::IrregularityConfig& ic = *cfg_.line->irregularity;
+    if (!ir || !cfg_.line) return;
     const char* spectra[] = {"chinese_hsr", "german_low", "german_high"};
-    const std::string spectrum = spectra[static_cast<int>(ic.spectrum)];
-    results_->setAttribute("random_seeds", "line.irregularity.seed = " + std::to_string(ic.seed) + " (" + spectrum +
-                                               ", random phases from a 64-bit Mersenne twister)");
+    if (!cfg_.line->sections.empty()) {
+      // Each section's seed as it ran (its own, or the line's).
+      std::string seeds;
+      for (std::size_t i = 0; i < cfg_.line->sections.size(); ++i) {
+        const line::LineSection& sec = cfg_.line->sections[i];
+        if (!sec.irregularity && !cfg_.line->irregularity) continue;
+        const int seed = sec.irregularity ? sec.irregularity->seed : static_cast<int>(cfg_.line->irregularity->seed);
+        const int sp = static_cast<int>(sec.irregularity ? sec.irregularity->spectrum : cfg_.line->irregularity->spectrum);
+        seeds += (seeds.empty() ? "" : "; ") + std::string("line.sections[") + std::to_string(i) + "]: seed " + std::to_string(seed) + " (" + spectra[sp] + ")";
+      }
+      results_->setAttribute("random_seeds", seeds + " (random phases from a 64-bit Mersenne twister)");
+    }
+    if (cfg_.line->sections.empty() && cfg_.line->irregularity) {
+      const line::IrregularityConfig& ic = *cfg_.line->irregularity;
+      results_->setAttribute("random_seeds", "line.irregularity.seed = " + std::to_string(ic.seed) + " (" + spectra[static_cast<int>(ic.spectrum)] +
+                                                 ", random phases from a 64-bit Mersenne twister)");
+    }
     using C = line::IrregularityComponent;
     const C order[4] = {C::kVertical, C::kCrossLevel, C::kAlignment, C::kGauge};
     const std::size_t n = ir->samples(C::kVertical).size();
@@ -202,6 +217,9 @@ class Run {
                           "Track irregularity the run used (" + ir->source() + "): chainage, vertical profile, cross level (left rail higher +), alignment, gauge (widening +)",
                           {"chainage", "vertical", "cross_level", "alignment", "gauge"}},
                          rows, n);
+    if (!cfg_.line->irregularity) return;
+    const line::IrregularityConfig& ic = *cfg_.line->irregularity;
+    const std::string spectrum = spectra[static_cast<int>(ic.spectrum)];
     // The spectrum on 200 log-spaced spatial frequencies of the generated band, × scale².
     constexpr std::size_t kLines = 200;
     const double f0 = 1.0 / ic.wavelength_max, f1 = 1.0 / ic.wavelength_min;
@@ -242,6 +260,7 @@ class Run {
     StateArchive a;
     sim_.scheduler().save(a);
     for (const auto& [path, n] : results_->rowCounts()) a.putInt("output/rows/" + path, n);
+    sim_.saveStatistics(a);
     a.putString("case/effective", effective_);
     last_checkpoint_ = store_.write(a, sim_.scheduler().time(), sim_.scheduler().stepIndex());
   }
@@ -302,6 +321,10 @@ class Run {
     const double simulated = sch.timeAt(sch.stepIndex()) - sch.timeAt(first);
     const IntegratorStatistics st = sim_.statistics();
     results_->setAttribute("completed", code == 0 && !stop ? 1.0 : 0.0);
+    // The per-km / per-section statistics once the run has ended (not at an interruption: a
+    // restart continues their accumulators from the checkpoint and writes them at its end).
+    if (code == 0 && sim_.lineStatistics())
+      for (const auto& t : sim_.lineStatistics()->tables()) results_->writeTable(t.spec, t.values, t.rows);
     if (stop) {
       results_->setAttribute("stopped_by", stop->kind);
       results_->setAttribute("stop_message", stop->message);
@@ -410,6 +433,82 @@ bool runCompleted(const fs::path& dir) {
 }
 
 
+namespace {
+// The position of a key path below the root (for errors after reading), or the file.
+io::Mark markOf(const io::ConfigTree& tree, const fs::path& file, std::initializer_list<std::string> path, int index = -1, const char* leaf = nullptr) {
+  const io::ConfigNode* n = &tree.root();
+  for (const std::string& k : path) {
+    n = n ? n->find(k) : nullptr;
+  }
+  if (n && index >= 0) n = n->isSequence() && static_cast<std::size_t>(index) < n->children.size() ? &n->children[static_cast<std::size_t>(index)] : nullptr;
+  if (n && leaf) {
+    const io::ConfigNode* l = n->find(leaf);
+    if (l) n = l;
+  }
+  return n ? n->mark : io::Mark{file.string()};
+}
+
+// line.sections_table read into line.sections (true when it was); girder files made absolute
+// and checked.
+bool expandLine(const io::ConfigTree& tree, const fs::path& file, LineConfig& line) {
+  bool expanded = false;
+  if (!line.sections_table.empty()) {
+    const io::Mark m = markOf(tree, file, {"line", "sections_table"});
+    if (!line.sections.empty()) throw InputError(io::formatError(m, "line.sections_table", "give the sections either in line.sections or in a table, not both"));
+    fs::path t = line.sections_table;
+    // Relative to the file that names it (a line file included from the case).
+    if (t.is_relative()) t = fs::path(m.file).parent_path() / t;
+    if (!fs::exists(t)) throw InputError(io::formatError(m, "line.sections_table", "no such sections table: " + t.string()));
+    line.sections = readSectionsTable(t);
+    line.sections_table.clear();
+    line.sections_table_read = fs::absolute(t).lexically_normal().string();
+    expanded = true;
+  }
+  for (std::size_t i = 0; i < line.sections.size(); ++i) {
+    std::string& g = line.sections[i].girder;
+    if (g.empty()) continue;
+    const io::Mark m = markOf(tree, file, {"line", "sections"}, static_cast<int>(i), "girder");
+    if (fs::path(g).is_relative()) g = (fs::path(m.file).parent_path() / g).string();
+    g = fs::absolute(g).lexically_normal().string();
+    if (!fs::exists(g))
+      throw InputError(io::formatError(expanded ? io::Mark{line.sections_table_read} : m, "line.sections[" + std::to_string(i) + "].girder",
+                                       "unknown girder type: no such file " + g + " (cases/library/bridge_*.yaml are the girder types)"));
+  }
+  return expanded;
+}
+
+// A track or bridge model on a line with sections takes its structure from the sections under
+// its window (line_sections.hpp structureWindow): the viaduct's first abutment and spans, the
+// track's foundation; a window across a structure boundary is refused.
+void deriveStructure(const io::ConfigTree& tree, const fs::path& file, CaseConfig& c) {
+  if (!c.track && !c.bridge) return;
+  double s0 = 0, s1 = 0;
+  if (c.track) {
+    // The slabs at the start, and (sliding window) as far as the lead car runs.
+    s0 = c.track->start;
+    s1 = s0 + c.track->slab_count * (c.track->slab.length + c.track->slab_gap);
+    if (c.multibody_train) s1 = std::max(s1, c.multibody_train->start + c.multibody_train->speed * (c.simulation.start_time + c.simulation.duration));
+  } else {
+    s0 = c.bridge->start;
+    s1 = s0;
+    for (double x : c.bridge->spans) s1 += x;
+  }
+  const line::StructureWindow w = line::structureWindow(c.line->sections, s0, s1);
+  const io::Mark m = markOf(tree, file, {c.track ? "track" : "bridge"});
+  if (!w.error.empty()) throw InputError(io::formatError(m, c.track ? "track" : "bridge", w.error));
+  if (w.structure == line::Structure::kTunnel)
+    throw InputError(io::formatError(m, c.track ? "track" : "bridge", "the window lies in a tunnel: the track models have no tunnel foundation (a rigid base); run it on rigid track"));
+  if (c.track) c.track->foundation = w.structure == line::Structure::kViaduct ? track::Foundation::kViaduct : track::Foundation::kEmbankment;
+  if (w.structure == line::Structure::kViaduct) {
+    if (!c.bridge) throw InputError(io::formatError(m, "bridge", "the track lies on a viaduct of the line (" + w.girder + "): give a bridge section (include its girder file)"));
+    c.bridge->start = w.start;
+    c.bridge->spans = w.spans;
+  } else if (c.bridge && !c.track) {
+    throw InputError(io::formatError(m, "bridge", "the bridge's window lies on an embankment of the line, not on a viaduct"));
+  }
+}
+}  // namespace
+
 CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overrides) {
   const io::ConfigTree tree = io::ConfigTree::load(file, overrides);
   CaseConfig c;
@@ -437,6 +536,15 @@ CaseConfig loadCase(const fs::path& file, const std::vector<std::string>& overri
   if (c.wheel_rail)
     for (std::string* f : {&c.wheel_rail->wheel_profile, &c.wheel_rail->rail_profile})
       if (!f->empty() && fs::path(*f).is_relative()) *f = fs::absolute(file.parent_path() / *f).lexically_normal().string();
+  if (c.line && expandLine(tree, file, *c.line)) {
+    // The sections came from a table: the case's rules that depend on them are checked again on
+    // the expanded case (the table's own errors were reported at its cells).
+    CaseConfig again;
+    io::readConfig(io::ConfigTree::parse(io::writeConfig(c), file.string() + " (with " + c.line->sections_table_read + ")"), again);
+    again.line->sections_table_read = c.line->sections_table_read;
+    c = std::move(again);
+  }
+  if (c.line && !c.line->sections.empty()) deriveStructure(tree, file, c);
   return c;
 }
 

@@ -63,7 +63,13 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     // exchange (subsystems/vehicle/wheel_rail_interface.hpp). So do the cars of a train, whose
     // car-end connections are internal to the train (the cyclic-variable sweep).
     alignment_ = std::make_unique<line::Alignment>(config_.line->alignment);
-    if (config_.line->irregularity) irregularity_ = std::make_unique<line::TrackIrregularity>(line::TrackIrregularity::generate(*config_.line->irregularity));
+    if (!config_.line->sections.empty()) {
+      // The line's sections: each one's irregularity, joined across the boundaries.
+      if (auto ir = line::composeIrregularity(config_.line->sections, config_.line->irregularity, config_.line->section_blend))
+        irregularity_ = std::make_unique<line::TrackIrregularity>(std::move(*ir));
+    } else if (config_.line->irregularity) {
+      irregularity_ = std::make_unique<line::TrackIrregularity>(line::TrackIrregularity::generate(*config_.line->irregularity));
+    }
     wheel_rail_ = std::make_unique<wheel_rail::TableVehicleContact>(*config_.wheel_rail);
   }
   if (config_.vehicle) {
@@ -74,6 +80,25 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     multibody_train_ = std::make_unique<train::MultibodyTrain>("multibody_train", *config_.multibody_train, *wheel_rail_, *alignment_,
                                                                irregularity_.get());
     if (!config_.track) scheduler_.add(*multibody_train_);
+  }
+  if (vehicle_ || multibody_train_) {
+    // Per-km and per-section maxima of the cars' running-safety indices, from their own rows.
+    std::vector<std::string> names;
+    const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();
+    const double t0 = config_.simulation.start_time, t1 = t0 + config_.simulation.duration;
+    double lo = 0, hi = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const vehicle::Car& c = vehicle_ ? vehicle_->car(i) : multibody_train_->car(i);
+      names.push_back(c.name());
+      const double a = std::min(c.chainageAt(t0), c.chainageAt(t1)), b = std::max(c.chainageAt(t0), c.chainageAt(t1));
+      lo = i ? std::min(lo, a) : a, hi = i ? std::max(hi, b) : b;
+    }
+    line::StatisticsSettings st;
+    st.km_first = lo, st.km_last = hi;
+    st.skip_until = t0 + config_.running_evaluation.skip;
+    if (config_.output.series_window.size() == 2) st.window_start = config_.output.series_window[0], st.window_end = config_.output.series_window[1];
+    if (config_.output.series_range.size() == 2) st.range_from = config_.output.series_range[0], st.range_to = config_.output.series_range[1];
+    statistics_ = std::make_unique<line::LineStatistics>(st, config_.line->sections, std::move(names));
   }
   if (config_.track) {
     coupling::TrackAssemblyInputs in;
@@ -311,8 +336,16 @@ class DivergedRowCheck final : public OutputRecorder {
 };
 }  // namespace
 
+double Simulation::leadChainage() const {
+  const double t = scheduler_.time();
+  if (multibody_train_) return multibody_train_->car(0).chainageAt(t);
+  if (vehicle_) return vehicle_->car(0).chainageAt(t);
+  return 0.0;
+}
+
 void Simulation::declareOutputs(OutputRecorder& results) {
-  DivergedRowCheck out(results, series_paths_);
+  if (statistics_) statistics_->bind(results);
+  DivergedRowCheck out(statistics_ ? static_cast<OutputRecorder&>(*statistics_) : results, series_paths_);
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
   if (aero_loads_) aero_loads_->declareOutputs(out);
@@ -330,7 +363,11 @@ void Simulation::declareOutputs(OutputRecorder& results) {
 }
 
 void Simulation::recordOutputs(OutputRecorder& results) {
-  DivergedRowCheck out(results, series_paths_);
+  if (statistics_) {
+    statistics_->bind(results);
+    statistics_->beginRow(scheduler_.time(), leadChainage());
+  }
+  DivergedRowCheck out(statistics_ ? static_cast<OutputRecorder&>(*statistics_) : results, series_paths_);
   recordRows(out);
   if (out.bad() >= 0) {
     const std::string& path = series_paths_.at(out.bad());

@@ -23,6 +23,7 @@
 #include "hstsim/core/field_output.hpp"
 #include "subsystems/bridge/viaduct.hpp"
 #include "subsystems/catenary/catenary.hpp"
+#include "subsystems/line/line_statistics.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
 #include "subsystems/power_supply/power_supply_component.hpp"
@@ -59,6 +60,15 @@ class Simulation {
   const power_supply::TractionPowerSupply* powerSupply() const { return power_supply_.get(); }
   // The track irregularity the cars run on (generated from line.irregularity), or nullptr.
   const line::TrackIrregularity* irregularity() const { return irregularity_.get(); }
+  // The per-km / per-section statistics of the cars (subsystems/line/line_statistics.hpp), or
+  // nullptr without cars; its accumulators go into every checkpoint (saveStatistics/loadStatistics).
+  const line::LineStatistics* lineStatistics() const { return statistics_.get(); }
+  void saveStatistics(StateArchive& a) const {
+    if (statistics_) statistics_->save(a);
+  }
+  void loadStatistics(const StateArchive& a) {
+    if (statistics_) statistics_->load(a);
+  }
   // The case's wind field (from wind:), or nullptr.
   const wind::WindField* windField() const { return wind_.get(); }
 
@@ -106,6 +116,8 @@ class Simulation {
   std::unique_ptr<coupling::TrainOnPowerSupply> train_supply_;       // the longitudinal train's drives on it
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
+  std::unique_ptr<line::LineStatistics> statistics_;
+  double leadChainage() const;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;
   // Fluid-structure co-simulation of the vehicle's cars (fsi section; coupling/fsi).

@@ -1,0 +1,145 @@
+#pragma once
+// The line along its chainage as users describe it: consecutive sections, each on one
+// structure (embankment, viaduct with its spans and girder type, tunnel), each with its own
+// track irregularity if it has one and its adhesion (a friction scale); and the line's speed
+// profile (speed vs chainage, linear between points).
+//
+// What a run does with them: the irregularity of each section is what the cars run on (one
+// field per distinct spectrum/seed/scale, the fields joined by a raised-cosine blend across the
+// section boundaries, the whole line's samples written to the results); the structures decide
+// the per-km statistics' structure columns on rigid track (the cars on rigid track do not feel a
+// viaduct's flexibility) and, for a track/bridge model, where its `bridge.start`/`bridge.spans`/
+// `track.foundation` come from (structureWindow). The friction scale is recorded per km; it does
+// not change the creep forces of the Polach laws, which take their own μ (creep_force.hpp).
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hstsim/core/schema.hpp"
+#include "subsystems/line/track_irregularity.hpp"
+
+namespace hstsim::line {
+
+namespace detail {
+inline std::string num(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+}  // namespace detail
+
+enum class Structure { kEmbankment = 0, kViaduct = 1, kTunnel = 2 };
+const char* structureName(Structure s);
+
+// A section's own irregularity: spectrum, seed and scale (the sampling — spacing, wavelength
+// band — is the line's `irregularity`).
+struct SectionIrregularity {
+  IrregularitySpectrum spectrum = IrregularitySpectrum::kChineseHsr;
+  int seed = 1;
+  double scale = 1.0;
+  bool operator==(const SectionIrregularity&) const = default;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.choice("spectrum", spectrum,
+             {{"chinese_hsr", IrregularitySpectrum::kChineseHsr}, {"german_low", IrregularitySpectrum::kGermanLow},
+              {"german_high", IrregularitySpectrum::kGermanHigh}},
+             {"-", "PSD of this section's irregularity (TB/T 3352-2014 ballastless, German low / high)"});
+    v.optional("seed", seed, {"-", "Seed of this section's random phases"}, s::atLeast(0));
+    v.optional("scale", scale, {"-", "Amplitude factor"}, s::nonNegative());
+  }
+};
+
+struct LineSection {
+  double from = 0.0, to = 0.0;  // m
+  Structure structure = Structure::kEmbankment;
+  std::vector<double> spans;  // m, viaduct: span lengths from its first abutment (sum = to - from)
+  std::string girder;         // viaduct: girder type (a file of cases/library, e.g. bridge_cn_32m_box_girder.yaml)
+  std::optional<SectionIrregularity> irregularity;  // absent: the line's irregularity
+  double friction_scale = 1.0;                      // -, adhesion zone: factor on the wheel-rail friction coefficient
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("from", from, {"m", "Chainage where the section begins"});
+    v.required("to", to, {"m", "Chainage where the section ends (the next section begins here)"});
+    v.choice("structure", structure, {{"embankment", Structure::kEmbankment}, {"viaduct", Structure::kViaduct}, {"tunnel", Structure::kTunnel}},
+             {"-", "What the track lies on: embankment (also cuttings, at grade), viaduct (spans + girder), tunnel (rigid base)"}, true);
+    v.optional("spans", spans, {"m", "viaduct: span lengths from the first abutment on; they must fill from..to"}, s::positive());
+    v.optional("girder", girder, {"-", "viaduct: girder type, a bridge file of the library (e.g. bridge_cn_32m_box_girder.yaml, relative to the case file)"});
+    v.optionalSection("irregularity", irregularity, {"", "This section's own irregularity (spectrum, seed, scale); absent = the line's"});
+    v.optional("friction_scale", friction_scale, {"-", "Adhesion zone: factor on the wheel-rail friction coefficient (1 = dry rail; e.g. 0.5 wet leaves)"},
+               s::between(0.0, 2.0));
+    v.check(to > from, "to", "must be greater than from");
+    if (structure == Structure::kViaduct) {
+      double sum = 0;
+      for (double x : spans) sum += x;
+      v.check(!spans.empty(), "spans", "a viaduct needs its span list");
+      v.check(spans.empty() || std::abs(sum - (to - from)) <= 1e-6 * std::max(1.0, to - from), "spans",
+              "the spans (sum " + detail::num(sum) + " m) must fill the viaduct's chainage from..to (" + detail::num(to - from) + " m)");
+      v.check(!girder.empty(), "girder", "a viaduct needs its girder type");
+    } else {
+      v.check(spans.empty() && girder.empty(), "spans", "spans and girder belong to viaducts");
+    }
+  }
+};
+
+// Speed vs chainage, linear between the points; constant beyond the first and last.
+struct SpeedProfile {
+  std::vector<double> chainage;  // m, ascending
+  std::vector<double> speed;     // m/s
+
+  double at(double s) const;
+  // Whether the speed is the same (to 1e-9 relative) everywhere in [s0, s1].
+  bool constantOver(double s0, double s1) const;
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("chainage", chainage, {"m", "Chainages of the profile's points (ascending)"});
+    v.required("speed", speed, {"m/s", "Speed at each point (linear between; constant beyond the ends)"}, s::positive());
+    bool ascending = true;
+    for (std::size_t i = 1; i < chainage.size(); ++i) ascending = ascending && chainage[i] > chainage[i - 1];
+    v.check(!chainage.empty() && chainage.size() == speed.size(), "speed", "needs one speed per chainage (at least one point)");
+    v.check(ascending, "chainage", "must be strictly ascending");
+  }
+};
+
+// "" when the sections follow each other without gap or overlap, else the message, with the
+// index of the offending section in *at.
+std::string sectionsError(const std::vector<LineSection>& sections, std::size_t* at);
+
+// The section at chainage s (the last one whose from <= s; the first/last beyond the ends).
+const LineSection& sectionAt(const std::vector<LineSection>& sections, double s);
+
+// The metres of each structure (index Structure) inside [s0, s1].
+std::array<double, 3> structureLengths(const std::vector<LineSection>& sections, double s0, double s1);
+
+// The irregularity the cars run on along the sections: one field per distinct section
+// irregularity (the line's `base` for sections without their own), each generated over the
+// range its sections cover with the base's sampling, on one grid from the first section's
+// start; across each boundary between sections of different fields the two are joined by a
+// raised-cosine blend of length `blend` centred on it. Without a base and without any section
+// irregularity: nullopt (perfect rails).
+std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSection>& sections, const std::optional<IrregularityConfig>& base,
+                                                     double blend);
+
+// A track or bridge model's window on the line: the structure of the sections under
+// [s0, s1] when they are all of one kind — for a viaduct its first abutment and spans, joined
+// over neighbouring viaduct sections (one girder type) — or the error naming the boundary the
+// window would cross (a model on one structure cannot cross an abutment).
+struct StructureWindow {
+  Structure structure = Structure::kEmbankment;
+  double start = 0;             // m, viaduct: chainage of the first abutment
+  std::vector<double> spans;    // m, viaduct
+  std::string girder;
+  std::string error;            // "" when the window is on one structure
+};
+StructureWindow structureWindow(const std::vector<LineSection>& sections, double s0, double s1);
+
+}  // namespace hstsim::line
