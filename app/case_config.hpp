@@ -486,7 +486,7 @@ struct CaseConfig {
                 "must be the line's speed there: line.speed_profile gives " + line::detail::num(p.at(lead0)) + " m/s at " + line::detail::num(lead0) + " m");
       }
     }
-    if (multibody_train && line && line->irregularity && line->sections.empty()) {
+    if (multibody_train && line && line->irregularity && line->sections.empty() && line->sections_table.empty()) {
       const auto& mt = *multibody_train;
       double half = 0;
       for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
@@ -499,7 +499,7 @@ struct CaseConfig {
             "vehicle.deceleration would stop the car before the end of the run (speed - deceleration * t must stay > 0)");
     v.check(!vehicle || !wheel_rail || std::abs(vehicle->car.wheelset.height - wheel_rail->nominal_radius) <= 1e-3, "vehicle",
             "vehicle.car.wheelset.height (the axle height) must equal wheel_rail.nominal_radius (the wheel radius at the profile origin) within 1 mm");
-    if (vehicle && line && line->irregularity && line->sections.empty()) {
+    if (vehicle && line && line->irregularity && line->sections.empty() && line->sections_table.empty()) {
       // The irregularity sample must cover every wheel's path over the run.
       const auto& ir = *line->irregularity;
       const double half = vehicle->car.bogie_semi_spacing + vehicle->car.semi_wheelbase;

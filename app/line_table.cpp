@@ -103,7 +103,7 @@ std::vector<line::LineSection> readSectionsTable(const std::filesystem::path& fi
         for (int i = 0; i < static_cast<int>(count); ++i) s.spans.push_back(length);
       }
     }
-    if (const Cell* c = cell("girder")) s.girder = (file.parent_path() / c->text).lexically_normal().string();
+    if (const Cell* c = cell("girder")) s.girder = std::filesystem::absolute(file.parent_path() / c->text).lexically_normal().string();
     if (s.structure == line::Structure::kViaduct) {
       double sum = 0;
       for (double x : s.spans) sum += x;

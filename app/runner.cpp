@@ -457,7 +457,8 @@ bool expandLine(const io::ConfigTree& tree, const fs::path& file, LineConfig& li
     if (!line.sections.empty()) throw InputError(io::formatError(m, "line.sections_table", "give the sections either in line.sections or in a table, not both"));
     fs::path t = line.sections_table;
     // Relative to the file that names it (a line file included from the case).
-    if (t.is_relative()) t = fs::path(m.file).parent_path() / t;
+    // (From --set: relative to the case file, like every data file of the case.)
+    if (t.is_relative()) t = (fs::is_regular_file(m.file) ? fs::path(m.file).parent_path() : file.parent_path()) / t;
     if (!fs::exists(t)) throw InputError(io::formatError(m, "line.sections_table", "no such sections table: " + t.string()));
     line.sections = readSectionsTable(t);
     line.sections_table.clear();
@@ -468,7 +469,7 @@ bool expandLine(const io::ConfigTree& tree, const fs::path& file, LineConfig& li
     std::string& g = line.sections[i].girder;
     if (g.empty()) continue;
     const io::Mark m = markOf(tree, file, {"line", "sections"}, static_cast<int>(i), "girder");
-    if (fs::path(g).is_relative()) g = (fs::path(m.file).parent_path() / g).string();
+    if (fs::path(g).is_relative()) g = ((fs::is_regular_file(m.file) ? fs::path(m.file).parent_path() : file.parent_path()) / g).string();
     g = fs::absolute(g).lexically_normal().string();
     if (!fs::exists(g))
       throw InputError(io::formatError(expanded ? io::Mark{line.sections_table_read} : m, "line.sections[" + std::to_string(i) + "].girder",

@@ -1,0 +1,183 @@
+// Whole lines (issue 19): the per-km statistics against the full series, the series range, a
+// kill -9 and restart, the sections from a CSV table. Runs cases/line_short.yaml (4 multibody cars
+// on the short test line, 10 s).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hstsim/io/results_file.hpp"
+#include "support/cli_run.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Result = hstsim::test::CliResult;
+
+fs::path scratch(const std::string& name) { return hstsim::test::scratchPath("hstsim_line", name); }
+Result runHstsim(const std::string& args, const std::string& env = "") {
+  return hstsim::test::runCli("hstsim_line", HSTSIM_EXE, args, env, HSTSIM_APP_TEST_DIR);
+}
+const std::string kLine = "cases/line_short.yaml";
+fs::path results(const fs::path& dir) { return dir / "results.h5"; }
+
+std::size_t column(const std::vector<std::string>& cols, const std::string& name) {
+  const auto it = std::find(cols.begin(), cols.end(), name);
+  EXPECT_NE(it, cols.end()) << name;
+  return static_cast<std::size_t>(it - cols.begin());
+}
+
+void expectSameTable(const fs::path& a, const fs::path& b, const std::string& path) {
+  const hstsim::io::ResultsReader ra(a), rb(b);
+  const Eigen::MatrixXd x = ra.read(path), y = rb.read(path);
+  ASSERT_EQ(x.rows(), y.rows()) << path;
+  ASSERT_EQ(x.cols(), y.cols()) << path;
+  EXPECT_EQ(0, std::memcmp(x.data(), y.data(), sizeof(double) * static_cast<std::size_t>(x.size()))) << "table " << path << " differs";
+}
+
+// One run with full series shared by the tests below (≈ 5 s).
+const fs::path& fullRun() {
+  static const fs::path dir = [] {
+    const fs::path d = scratch("full");
+    const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + d.string() + "'");
+    EXPECT_EQ(r.code, 0) << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+// The per-km table against an independent pass over the full series of the same run: for every
+// car and km, the rows at t >= t0 + running_evaluation.skip whose car-centre chainage lies in
+// the km, the maxima over the car's wheels (wheelsets, floor points) taken here from the written
+// series. The table is computed online from the same doubles, so they must be equal exactly:
+// any difference is a row counted in the wrong km, a missed row or a wrong column.
+TEST(Line, PerKmMaximaEqualTheMaximaOfTheFullSeries) {
+  const hstsim::io::ResultsReader r(results(fullRun()));
+  const Eigen::MatrixXd table = r.read("statistics/per_km");
+  const std::vector<std::string> cols = r.columns("statistics/per_km");
+  const Eigen::MatrixXd t = r.read("time");
+  const double skip_until = t(0, 0) + 0.5;  // running_evaluation.skip (default)
+  ASSERT_GE(table.rows(), 5);               // 4 cars on km 0, the lead car on km 1
+  struct Q {
+    const char* column;
+    const char* series;
+    int offset, stride;
+    bool absolute;
+  };
+  const std::vector<Q> quantities = {{"yq_max", "derailment_coefficient", 0, 1, false},
+                                     {"unloading_max", "wheel_unloading", 0, 1, false},
+                                     {"h_max", "wheelset_lateral_force", 0, 1, true},
+                                     {"lift_max", "wheel_lift", 0, 1, false},
+                                     {"q_max", "wheel_vertical_force", 0, 1, true},
+                                     {"carbody_lateral_acc_max", "carbody_acceleration", 1, 3, true},
+                                     {"carbody_vertical_acc_max", "carbody_acceleration", 2, 3, true}};
+  int checked = 0;
+  for (Eigen::Index row = 0; row < table.rows(); ++row) {
+    const int car = static_cast<int>(table(row, static_cast<Eigen::Index>(column(cols, "car"))));
+    const double from = table(row, static_cast<Eigen::Index>(column(cols, "km_from"))), to = table(row, static_cast<Eigen::Index>(column(cols, "km_to")));
+    const std::string p = "multibody_train/car_" + std::to_string(car + 1) + "/";
+    const Eigen::MatrixXd s = r.read(p + "chainage");
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index i = 0; i < s.rows(); ++i)
+      if (t(i, 0) >= skip_until && s(i, 0) >= from && s(i, 0) < to) rows.push_back(i);
+    EXPECT_EQ(static_cast<double>(rows.size()), table(row, static_cast<Eigen::Index>(column(cols, "samples")))) << "car " << car << " km " << from;
+    for (const Q& q : quantities) {
+      const Eigen::MatrixXd v = r.read(p + q.series);
+      double m = -std::numeric_limits<double>::infinity();
+      for (Eigen::Index i : rows)
+        for (Eigen::Index j = q.offset; j < v.cols(); j += q.stride) m = std::max(m, q.absolute ? std::abs(v(i, j)) : v(i, j));
+      EXPECT_EQ(m, table(row, static_cast<Eigen::Index>(column(cols, q.column)))) << q.column << " car " << car << " km " << from;
+      ++checked;
+    }
+    // The km's structure metres from the line's sections (short_line.yaml): km 0 is 700 m of
+    // embankment and the viaduct's first 300 m; km 1 holds the rest of the viaduct (660 m), an
+    // embankment (240 m) and the tunnel's first 100 m.
+    const double embankment = table(row, static_cast<Eigen::Index>(column(cols, "embankment_m")));
+    const double viaduct = table(row, static_cast<Eigen::Index>(column(cols, "viaduct_m")));
+    const double tunnel = table(row, static_cast<Eigen::Index>(column(cols, "tunnel_m")));
+    if (from == 0.0) {
+      EXPECT_EQ(embankment, 700.0);
+      EXPECT_EQ(viaduct, 300.0);
+      EXPECT_EQ(tunnel, 0.0);
+    }
+    if (from == 1000.0) {
+      EXPECT_EQ(embankment, 240.0);
+      EXPECT_EQ(viaduct, 660.0);
+      EXPECT_EQ(tunnel, 100.0);
+    }
+  }
+  EXPECT_GE(checked, 5 * 7);
+}
+
+// output.series_range keeps the time series only while the lead car is in the range; the
+// statistics come from every row all the same (bitwise the full run's).
+TEST(Line, SeriesRangeLeavesTheStatisticsUnchanged) {
+  const fs::path ranged = scratch("ranged");
+  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + ranged.string() + "' --set 'output.series_range=[400, 600]'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expectSameTable(results(fullRun()), results(ranged), "statistics/per_km");
+  expectSameTable(results(fullRun()), results(ranged), "statistics/per_section");
+  const hstsim::io::ResultsReader rr(results(ranged));
+  const Eigen::MatrixXd lead = rr.read("multibody_train/car_1/chainage");
+  ASSERT_GT(lead.rows(), 0);
+  // 200 m at 97.2 m/s every 2 ms: 1029 rows (the ends within one row).
+  EXPECT_NEAR(static_cast<double>(lead.rows()), 200.0 / 97.2222222222222 / 2e-3, 1.5);
+  EXPECT_GE(lead.minCoeff(), 400.0);
+  EXPECT_LE(lead.maxCoeff(), 600.0);
+}
+
+// kill -9 between checkpoints, then `hstsim restart`: the statistics' accumulators come back from
+// the checkpoint, so the tables (and every series) are bitwise those of the uninterrupted run.
+TEST(Line, StatisticsRestartBitwiseAfterKill9) {
+  const fs::path killed = scratch("killed");
+  const Result k = runHstsim("run " + kLine + " -q --overwrite -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=5517");
+  EXPECT_EQ(k.code, 137) << k.err;
+  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  hstsim::test::expectIdenticalResults(results(fullRun()), results(killed));
+  expectSameTable(results(fullRun()), results(killed), "statistics/per_km");
+  expectSameTable(results(fullRun()), results(killed), "statistics/per_section");
+  expectSameTable(results(fullRun()), results(killed), "line/irregularity");
+}
+
+// The same sections from a CSV table (cases/line_short_sections.csv, short_line.yaml's sections):
+// the same irregularity along the line (each section's field and the blends) and the same
+// statistics, bit for bit.
+TEST(Line, SectionsFromACsvTableRunLikeTheYamlSections) {
+  const fs::path csv = scratch("csv");
+  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + csv.string() +
+                             "' --set line.sections=[] --set line.sections_table=line_short_sections.csv");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expectSameTable(results(fullRun()), results(csv), "line/irregularity");
+  expectSameTable(results(fullRun()), results(csv), "statistics/per_km");
+  expectSameTable(results(fullRun()), results(csv), "statistics/per_section");
+}
+
+// The irregularity the cars ran on, as written, across the tunnel's boundaries (its own field,
+// seed 7, joined to the line's by the 20 m blends): no step — the largest change between
+// neighbouring samples within 10 m of a boundary is no larger than the largest inside the
+// fields (a raised-cosine blend of two fields changes no faster than either, to within the
+// blend's slope times their difference, ~1 mm / 20 m × 0.25 m, far below one sample's change).
+TEST(Line, SectionIrregularitiesJoinWithoutSteps) {
+  const hstsim::io::ResultsReader r(results(fullRun()));
+  const Eigen::MatrixXd ir = r.read("line/irregularity");
+  double inside = 0, boundary = 0;
+  for (Eigen::Index i = 1; i < ir.rows(); ++i) {
+    const double s = ir(i, 0);
+    const double jump = std::abs(ir(i, 1) - ir(i - 1, 1));
+    const bool near = std::abs(s - 1900.0) < 10.0 || std::abs(s - 2900.0) < 10.0;
+    (near ? boundary : inside) = std::max(near ? boundary : inside, jump);
+  }
+  EXPECT_GT(inside, 0.0);
+  EXPECT_LE(boundary, inside);
+}
