@@ -14,7 +14,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -26,6 +28,7 @@
 #include "app/runner.hpp"
 #include "hstsim/core/error.hpp"
 #include "hstsim/io/config_tree.hpp"
+#include "hstsim/io/results_file.hpp"
 
 extern char** environ;
 
@@ -42,12 +45,65 @@ struct Variant {
   io::Mark mark;                    // where the variant is written (its matrix values / list entry)
   std::string where;                // key path of that place, for errors
 };
+[[noreturn]] void fail(const io::Mark& m, const std::string& path, const std::string& what);
+
+// A line run split into chainage pieces (study.split): piece i owns the km bins from cut[i] to
+// cut[i + 1] of the lead car's path; it starts run_in earlier (from the cars' static state) and
+// runs until its rear car has left its last km.
+struct Split {
+  int pieces = 0;
+  double run_in = 0;        // m
+  std::vector<double> cut;  // m, pieces + 1 chainages of the lead car (km-aligned inside)
+};
 struct Study {
   std::string name;
   fs::path case_file;
   std::vector<Variant> variants;
   std::vector<std::string> summary;  // JSON pointers into each variant's report
+  std::optional<Split> split;
 };
+
+std::string exact(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+// The pieces of study.split from the case (a multibody train at its prescribed speed): each
+// piece's start is shifted from the case's by a whole number of output intervals, so that its
+// output rows (and integrator steps) fall at the same chainages as the unsplit run's.
+std::vector<Variant> splitVariants(const fs::path& case_file, const std::vector<Override>& common, Split& sp, const io::Mark& mark) {
+  std::vector<std::string> args;
+  for (const Override& o : common) args.push_back(o.key + "=" + o.value);
+  const CaseConfig c = loadCase(case_file, args);
+  if (!c.multibody_train) fail(mark, "study.split", "a split needs a case with a multibody_train (the cars' per-km statistics are what the pieces join)");
+  const auto& mt = *c.multibody_train;
+  const double V = mt.speed, t0 = c.simulation.start_time, dt = c.output.interval;
+  const double L0 = mt.start + V * t0, L1 = L0 + V * c.simulation.duration;
+  const double train = mt.car_spacing * static_cast<double>(mt.formation.size() - 1);
+  sp.cut.assign(static_cast<std::size_t>(sp.pieces) + 1, 0.0);
+  sp.cut.front() = L0, sp.cut.back() = L1;
+  for (int i = 1; i < sp.pieces; ++i) sp.cut[static_cast<std::size_t>(i)] = 1000.0 * std::round((L0 + (L1 - L0) * i / sp.pieces) / 1000.0);
+  for (int i = 0; i < sp.pieces; ++i)
+    if (!(sp.cut[static_cast<std::size_t>(i) + 1] > sp.cut[static_cast<std::size_t>(i)] + sp.run_in))
+      fail(mark, "study.split", "piece " + std::to_string(i + 1) + " would be shorter than its run-in: fewer pieces or a shorter run_in");
+  std::vector<Variant> out;
+  for (int i = 0; i < sp.pieces; ++i) {
+    const double from = i == 0 ? L0 : sp.cut[static_cast<std::size_t>(i)] - sp.run_in;
+    const double to = i + 1 == sp.pieces ? L1 : std::min(L1, sp.cut[static_cast<std::size_t>(i) + 1] + train);
+    const double k = std::round((from - L0) / (V * dt));  // whole output intervals from the case's start
+    const double start = mt.start + V * dt * k;
+    const double steps = std::ceil((to - (start + V * t0)) / (V * c.checkpoint.segment));
+    Variant v;
+    v.overrides = common;
+    v.overrides.push_back({"multibody_train.start", exact(start)});
+    v.overrides.push_back({"simulation.duration", exact(steps * c.checkpoint.segment)});
+    v.mark = mark;
+    v.where = "study.split (piece " + std::to_string(i + 1) + ")";
+    out.push_back(std::move(v));
+  }
+  return out;
+}
 
 [[noreturn]] void fail(const io::Mark& m, const std::string& path, const std::string& what) {
   throw InputError(io::formatError(m, path, what));
@@ -79,8 +135,8 @@ Study readStudy(const fs::path& file) {
   const io::ConfigNode* st = tree.root().find("study");
   if (!st || !st->isMap()) fail(st ? st->mark : io::Mark{file.string()}, "study", "a study file needs a 'study' mapping");
   for (const io::ConfigNode& c : st->children)
-    if (!std::set<std::string>{"name", "case", "set", "matrix", "variants", "summary"}.count(c.key))
-      fail(c.key_mark, io::joinKey("study", c.key), "unknown key '" + c.key + "' (expected name, case, set, matrix, variants, summary)");
+    if (!std::set<std::string>{"name", "case", "set", "matrix", "variants", "summary", "split"}.count(c.key))
+      fail(c.key_mark, io::joinKey("study", c.key), "unknown key '" + c.key + "' (expected name, case, set, matrix, variants, summary, split)");
   Study s;
   s.name = file.stem().string();
   if (const io::ConfigNode* n = st->find("name")) {
@@ -100,6 +156,31 @@ Study readStudy(const fs::path& file) {
       if (!p.isScalar() || p.text.empty() || p.text[0] != '/') fail(p.mark, io::joinIndex("study.summary", i), "expected a JSON pointer starting with '/'");
       s.summary.push_back(p.text);
     }
+  }
+  if (const io::ConfigNode* n = st->find("split")) {
+    // One line run cut into chainage pieces run in parallel (instead of a matrix or a list).
+    if (st->find("matrix") || st->find("variants")) fail(n->mark, "study.split", "a split study has no matrix or variants (its pieces are its variants)");
+    if (!n->isMap()) fail(n->mark, "study.split", "expected {pieces: N, run_in: metres}");
+    Split sp;
+    for (const io::ConfigNode& k : n->children) {
+      const std::string path = io::joinKey("study.split", k.key);
+      char* end = nullptr;
+      const double x = k.isScalar() ? std::strtod(k.text.c_str(), &end) : 0.0;
+      if (!k.isScalar() || !end || *end != '\0') fail(k.mark, path, "expected a number");
+      if (k.key == "pieces") {
+        if (!(x >= 2 && x == std::floor(x) && x <= 1000)) fail(k.mark, path, "expected a whole number of pieces, 2 to 1000");
+        sp.pieces = static_cast<int>(x);
+      } else if (k.key == "run_in") {
+        if (!(x > 0)) fail(k.mark, path, "expected a run-in distance > 0 (m)");
+        sp.run_in = x;
+      } else {
+        fail(k.key_mark, path, "unknown key '" + k.key + "' (expected pieces, run_in)");
+      }
+    }
+    if (sp.pieces == 0 || sp.run_in == 0) fail(n->mark, "study.split", "needs pieces and run_in");
+    s.variants = splitVariants(s.case_file, common, sp, n->mark);
+    s.split = sp;
+    return s;
   }
   // The explicit list (or one empty variant), each × every combination of the matrix.
   std::vector<Variant> base;
@@ -257,6 +338,76 @@ bool writeSummary(const Study& s, const fs::path& out) {
   return true;
 }
 
+// A split study's pieces joined: the line's per-km table (line_statistics.csv: each km from the
+// piece that owns it, a `piece` column added) and the comparison where the pieces overlap
+// (split.json): every km and car that a piece ran in its run-in and its neighbour owns, with
+// the same number of rows in both, each quantity's two values and their relative difference —
+// how far the run-in's start transient still reaches.
+void joinSplit(const Study& s, const fs::path& out) {
+  const Split& sp = *s.split;
+  std::vector<Eigen::MatrixXd> tables;
+  std::vector<std::string> cols;
+  for (std::size_t i = 0; i < s.variants.size(); ++i) {
+    const io::ResultsReader r(resultsPath(out / variantName(i)));
+    tables.push_back(r.read("statistics/per_km"));
+    cols = r.columns("statistics/per_km");
+  }
+  const auto col = [&](const char* name) { return static_cast<Eigen::Index>(std::find(cols.begin(), cols.end(), name) - cols.begin()); };
+  const Eigen::Index km = col("km_from"), car = col("car"), samples = col("samples");
+  const Eigen::Index first_quantity = col("yq_max");
+  auto owner = [&](double from) {
+    int p = 0;
+    while (p + 1 < sp.pieces && from >= sp.cut[static_cast<std::size_t>(p) + 1]) ++p;
+    return p;
+  };
+  std::ostringstream csv;
+  csv << "piece";
+  for (const std::string& c : cols) csv << "," << c;
+  csv << "\n";
+  for (std::size_t i = 0; i < tables.size(); ++i)
+    for (Eigen::Index r = 0; r < tables[i].rows(); ++r) {
+      if (owner(tables[i](r, km)) != static_cast<int>(i)) continue;
+      csv << (i + 1);
+      for (Eigen::Index c = 0; c < tables[i].cols(); ++c) csv << "," << exact(tables[i](r, c));
+      csv << "\n";
+    }
+  writeFileAtomically(out / "line_statistics.csv", csv.str());
+  nlohmann::json overlap = nlohmann::json::array();
+  nlohmann::json worst = nlohmann::json::object(), worst_last = nlohmann::json::object();
+  for (std::size_t i = 1; i < tables.size(); ++i) {
+    const Eigen::MatrixXd &a = tables[i - 1], &b = tables[i];
+    for (Eigen::Index rb = 0; rb < b.rows(); ++rb) {
+      if (owner(b(rb, km)) != static_cast<int>(i) - 1) continue;  // in piece i's run-in
+      for (Eigen::Index ra = 0; ra < a.rows(); ++ra) {
+        if (a(ra, km) != b(rb, km) || a(ra, car) != b(rb, car) || a(ra, samples) != b(rb, samples)) continue;
+        nlohmann::json row = {{"pieces", {i, i + 1}}, {"km_from", a(ra, km)}, {"car", static_cast<int>(a(ra, car))},
+                              {"run_in_end_distance_m", sp.cut[i] - a(ra, km)}};
+        const bool last = sp.cut[i] - a(ra, km) <= 1000.0;
+        for (Eigen::Index q = first_quantity; q < a.cols(); ++q) {
+          const double x = a(ra, q), y = b(rb, q);
+          const double rel = std::abs(y - x) / std::max(std::abs(x), 1e-300);
+          row[cols[static_cast<std::size_t>(q)]] = {{"owner", x}, {"run_in", y}, {"relative_difference", x == y ? 0.0 : rel}};
+          double& w = worst[cols[static_cast<std::size_t>(q)]].is_number() ? worst[cols[static_cast<std::size_t>(q)]].get_ref<double&>() : (worst[cols[static_cast<std::size_t>(q)]] = 0.0).get_ref<double&>();
+          w = std::max(w, x == y ? 0.0 : rel);
+          if (last) {
+            double& wl = worst_last[cols[static_cast<std::size_t>(q)]].is_number() ? worst_last[cols[static_cast<std::size_t>(q)]].get_ref<double&>()
+                                                                                 : (worst_last[cols[static_cast<std::size_t>(q)]] = 0.0).get_ref<double&>();
+            wl = std::max(wl, x == y ? 0.0 : rel);
+          }
+        }
+        overlap.push_back(std::move(row));
+      }
+    }
+  }
+  nlohmann::json pieces = nlohmann::json::array();
+  for (int i = 0; i < sp.pieces; ++i) pieces.push_back({{"piece", i + 1}, {"folder", variantName(static_cast<std::size_t>(i))},
+                                                        {"owns_from_m", i == 0 ? -1e300 : sp.cut[static_cast<std::size_t>(i)]},
+                                                        {"owns_to_m", i + 1 == sp.pieces ? 1e300 : sp.cut[static_cast<std::size_t>(i) + 1]}});
+  const nlohmann::json j = {{"run_in_m", sp.run_in}, {"cuts_m", sp.cut}, {"pieces", pieces},
+                            {"max_relative_difference", worst}, {"max_relative_difference_last_run_in_km", worst_last}, {"overlap", overlap}};
+  writeFileAtomically(out / "split.json", j.dump(2) + "\n");
+}
+
 }  // namespace
 
 int sweep(const SweepOptions& o) {
@@ -361,9 +512,19 @@ int sweep(const SweepOptions& o) {
   if (fd < 0) throw IoError("cannot open " + lock.string());
   flock(fd, LOCK_EX);
   const bool wrote = writeSummary(s, out);
+  bool split_failed = false;
+  if (wrote && s.split) {
+    bool all = true;
+    for (std::size_t i = 0; i < s.variants.size(); ++i) all = all && readStatus(out, i) == 0;
+    if (all) joinSplit(s, out);
+    split_failed = !all;
+  }
   flock(fd, LOCK_UN);
   ::close(fd);
   if (o.progress && wrote) std::fprintf(stderr, "sweep %s: summary in %s and %s\n", s.name.c_str(), (out / "summary.csv").c_str(), (out / "summary.json").c_str());
+  if (o.progress && wrote && s.split && !split_failed)
+    std::fprintf(stderr, "sweep %s: the pieces joined: %s (per km), %s (the overlaps compared)\n", s.name.c_str(), (out / "line_statistics.csv").c_str(),
+                 (out / "split.json").c_str());
   if (failed) return 2;
   for (std::size_t i = 0; i < s.variants.size(); ++i)
     if (readStatus(out, i) > 0) return 2;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -180,4 +181,55 @@ TEST(Line, SectionIrregularitiesJoinWithoutSteps) {
   }
   EXPECT_GT(inside, 0.0);
   EXPECT_LE(boundary, inside);
+}
+
+// One line run split into 2 pieces on 2 processes (cases/line_split_study.yaml: one car,
+// 100 -> 3892 m, cut at km 2, run-in 1200 m) against the unsplit run of the same case. The first
+// piece starts where the unsplit run does, so its kms (0, 1) are bitwise the unsplit run's. The
+// second starts at 800 m from the car's static state: what differs is that start's transient.
+// split.json compares the run-in's km 1 with the first piece's: measured 1.3 % on the carbody's
+// lateral acceleration (its lower sway mode, the slowest to decay), <= 6e-4 on the wheel-rail
+// indices. One km further (km 2, the second piece's first) the unsplit run is matched to 8.4e-4
+// (Q), and at km 3 to 6e-8: an exponential decay by ~1e4 per km. The bound 2e-3 on the second
+// piece's kms is that first km's measured residual with a margin of about 2 (a run-in shorter
+// than the transient's decay would show up at once as a difference of per cent).
+TEST(Line, SplitRunJoinsToTheUnsplitStatisticsAwayFromTheRunIn) {
+  const fs::path split = scratch("split"), ref = scratch("split_ref");
+  fs::remove_all(split);
+  const Result s = runHstsim("sweep cases/line_split_study.yaml -q -j 2 -o '" + split.string() + "'");
+  ASSERT_EQ(s.code, 0) << s.err;
+  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + ref.string() +
+                             "' --set 'multibody_train.formation=[motor]' --set multibody_train.partitions=1 --set simulation.duration=39.0 --set checkpoint.interval=5.0");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const hstsim::io::ResultsReader rr(results(ref));
+  const Eigen::MatrixXd table = rr.read("statistics/per_km");
+  const std::vector<std::string> cols = rr.columns("statistics/per_km");
+  const std::size_t first_quantity = column(cols, "yq_max");
+  std::ifstream csv(split / "line_statistics.csv");
+  std::string text;
+  std::getline(csv, text);  // header: piece, then the table's columns
+  int rows = 0;
+  while (std::getline(csv, text)) {
+    std::vector<double> v;
+    std::stringstream cells(text);
+    for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), cols.size() + 1);
+    const int piece = static_cast<int>(v[0]);
+    Eigen::Index match = -1;
+    for (Eigen::Index i = 0; i < table.rows(); ++i)
+      if (table(i, 0) == v[1] && table(i, 2) == v[3]) match = i;
+    ASSERT_GE(match, 0) << "km " << v[1];
+    EXPECT_EQ(table(match, static_cast<Eigen::Index>(column(cols, "samples"))), v[1 + column(cols, "samples")]) << "km " << v[1];
+    for (std::size_t q = first_quantity; q < cols.size(); ++q) {
+      const double a = table(match, static_cast<Eigen::Index>(q)), b = v[1 + q];
+      if (piece == 1) EXPECT_EQ(a, b) << cols[q] << " km " << v[1];
+      else EXPECT_LE(std::abs(a - b), 2e-3 * std::abs(a)) << cols[q] << " km " << v[1];
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);  // km 0, 1 from piece 1; km 2, 3 from piece 2
+  // The overlap compared and reported: km 1, run by both pieces.
+  const std::string j = hstsim::test::slurp(split / "split.json");
+  EXPECT_NE(j.find("\"max_relative_difference\""), std::string::npos);
+  EXPECT_NE(j.find("\"km_from\": 1000.0"), std::string::npos) << j.substr(0, 2000);
 }
