@@ -962,6 +962,28 @@ std::string formatReport(const nlohmann::json& j) {
       o << line;
     }
   }
+  if (j.contains("line_statistics")) {
+    // The worst km of each index over every car (the per-km maxima of the unfiltered rows).
+    const auto& ls = j["line_statistics"];
+    const auto& rows = ls["per_km"];
+    auto worst = [&](const char* key, double& v, double& km, int& car) {
+      v = -1e300, km = 0, car = 0;
+      for (const auto& r : rows)
+        if (r[key].get<double>() > v) v = r[key].get<double>(), km = r["km_from"].get<double>(), car = static_cast<int>(r["car"].get<double>());
+    };
+    std::snprintf(line, sizeof line, "line statistics: %zu rows (km x car, statistics/per_km); worst km of each index (unfiltered rows):\n", rows.size());
+    o << line;
+    for (const auto& [key, label] : {std::pair{"yq_max", "Y/Q"}, std::pair{"unloading_max", "dQ/Q"}, std::pair{"h_max", "|H| [N]"},
+                                     std::pair{"carbody_lateral_acc_max", "carbody lateral [m/s^2]"},
+                                     std::pair{"carbody_vertical_acc_max", "carbody vertical [m/s^2]"}}) {
+      if (rows.empty()) break;
+      double v, km;
+      int car;
+      worst(key, v, km, car);
+      std::snprintf(line, sizeof line, "  %-26s %10.4g at km %.0f, car %d\n", label, v, km / 1000.0, car + 1);
+      o << line;
+    }
+  }
   return o.str();
 }
 

@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 
 from . import stats  # noqa: E402
 
-FIGURES = ("contact_force", "running_safety", "bridge", "track", "irregularity")
+FIGURES = ("contact_force", "running_safety", "bridge", "track", "irregularity", "line_statistics")
 
 
 def _report(run):
@@ -54,6 +54,8 @@ def available(run) -> list[str]:
         out.append("track")
     if "line/irregularity" in run.tables:
         out.append("irregularity")
+    if "statistics/per_km" in run.tables:
+        out.append("line_statistics")
     return out
 
 
@@ -314,8 +316,40 @@ def irregularity(run, outdir: Path, report=None) -> list[Path]:
     return [_save(fig, outdir / "irregularity.png")]
 
 
+# --- line statistics ---------------------------------------------------------------------
+def line_statistics(run, outdir: Path, report=None) -> list[Path]:
+    """Per km: the largest value over the cars of each index (and each car's as a thin line),
+    against its limit; the km's structures shaded (viaduct blue, tunnel grey)."""
+    df = stats.line_statistics(run, "per_km")
+    panels = [("yq_max", "Y/Q [-]", 1.0), ("unloading_max", "ΔQ/Q [-]", 1.0), ("h_max", "|H| [kN]", 1e-3),
+              ("carbody_lateral_acc_max", "carbody lat. [m/s²]", 1.0), ("carbody_vertical_acc_max", "carbody vert. [m/s²]", 1.0)]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(11, 2.0 * len(panels)), sharex=True)
+    km = df.groupby("km_from")
+    centre = (np.array(sorted(km.groups)) + 500.0) / 1000.0
+    worst = km.max(numeric_only=True)
+    for ax, (col, label, scale) in zip(axes, panels):
+        for car, d in df.groupby("car"):
+            ax.plot((d["km_from"] + 500.0) / 1000.0, d[col] * scale, lw=0.4, color="0.6")
+        ax.plot(centre, worst[col].to_numpy() * scale, "o-", ms=2.5, lw=0.9, label="largest over the cars")
+        if col in stats.LINE_LIMITS:
+            ax.axhline(stats.LINE_LIMITS[col] * scale, color="k", ls="--", lw=1, label="limit")
+        for k, row in worst.iterrows():
+            x0 = k / 1000.0
+            if row["viaduct_m"] > 0:
+                ax.axvspan(x0, x0 + row["viaduct_m"] / 1000.0, color="tab:blue", alpha=0.08, lw=0)
+            if row["tunnel_m"] > 0:
+                ax.axvspan(x0 + 1.0 - row["tunnel_m"] / 1000.0, x0 + 1.0, color="k", alpha=0.10, lw=0)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7, loc="upper right")
+    axes[-1].set_xlabel("km (car centre's chainage; shaded: the km's viaduct metres blue, tunnel grey, drawn from the km's start / end)")
+    fig.suptitle(_title(run, "per-km maxima of the running-safety indices (unfiltered output rows)"), fontsize=9)
+    fig.tight_layout()
+    return [_save(fig, outdir / "line_statistics.png")]
+
+
 _DRAW = {"contact_force": contact_force, "running_safety": running_safety, "bridge": bridge, "track": track,
-         "irregularity": irregularity}
+         "irregularity": irregularity, "line_statistics": line_statistics}
 
 
 def draw(run, what=None, outdir=None) -> list[Path]:

@@ -154,3 +154,40 @@ def pantograph_window(run, pantograph: str, window: tuple[float, float]) -> dict
             lateral = float(np.abs(y).max())
     out["max_lateral_contact_offset_m"] = lateral
     return out
+
+
+STRUCTURES = {0: "embankment", 1: "viaduct", 2: "tunnel"}
+# The limits the per-km maxima are read against (the report's line_statistics.limits):
+# Y/Q <= 0.8 and dQ/Q <= 0.65 (shared/reference/vehicle_wheel_rail.md §7, [recall]).
+LINE_LIMITS = {"yq_max": 0.8, "unloading_max": 0.65}
+
+
+def line_statistics(run, kind: str = "per_km") -> pd.DataFrame:
+    """The per-km (kind "per_km") or per-section ("per_section") maxima of the cars' running-safety
+    indices that the run computed online (table statistics/<kind>, subsystems/line/
+    line_statistics.hpp): one row per bin and car, every column of the table (km_from, km_to or
+    section, from, to, structure, car, samples, yq_max, ..., carbody_vertical_acc_max) plus
+    car_name (the car's series prefix). Units in .attrs["unit"]."""
+    name = f"statistics/{kind}"
+    if name not in run.tables:
+        raise KeyError(f"{run.results}: no table {name!r} (a run with cars writes it when it ends)")
+    a = run.array(name)
+    df = pd.DataFrame(a, columns=run.columns(name))
+    df["car"] = df["car"].astype(int)
+    cars = run.cars()
+    df["car_name"] = [cars[c] if c < len(cars) else str(c) for c in df["car"]]
+    if "structure" in df:
+        df["structure"] = df["structure"].astype(int).map(STRUCTURES)
+    df.attrs.update(dataset=name, unit=run.unit(name), description=run.description(name))
+    return df
+
+
+def split_statistics(folder) -> pd.DataFrame:
+    """A split study's joined per-km table (FOLDER/line_statistics.csv, `hstsim sweep` with
+    study.split): the per_km columns and the piece each km was taken from."""
+    from pathlib import Path
+
+    df = pd.read_csv(Path(folder) / "line_statistics.csv", skipinitialspace=True)
+    df["car"] = df["car"].astype(int)
+    df["piece"] = df["piece"].astype(int)
+    return df

@@ -41,6 +41,8 @@ CASES = {
                            ["simulation.duration=0.1", "running_evaluation.skip=0"]),
     "pantograph": ("cases/en50318_2002/300kmh.yaml",
                    ["simulation.duration=0.5", "current_collection.window=[5,35]"]),
+    # The 8-car EMU on the short test line (sections, per-km statistics), 3 s, full series.
+    "line": ("cases/lines/crh380a_8car_short_line.yaml", ["simulation.duration=3.0", "output.series_range=[]"]),
     # ParaView snapshots of the car (carbody box, wheelsets) every 50 ms.
     "vehicle_fields": ("cases/vehicle_crh380a_350kmh.yaml",
                        ["simulation.duration=0.3", "running_evaluation.skip=0.05", "output.fields.start=0",
