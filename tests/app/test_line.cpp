@@ -233,3 +233,24 @@ TEST(Line, SplitRunJoinsToTheUnsplitStatisticsAwayFromTheRunIn) {
   EXPECT_NE(j.find("\"max_relative_difference\""), std::string::npos);
   EXPECT_NE(j.find("\"km_from\": 1000.0"), std::string::npos) << j.substr(0, 2000);
 }
+
+// A track on a viaduct takes its bridge from the line's section under it (spans, first abutment,
+// foundation), and a window across an abutment is refused at the track's key.
+TEST(Line, TrackModelTakesItsStructureFromTheLineSections) {
+  const std::string c = "../../cases/train_track_bridge/crh380a_8car_viaduct_350kmh.yaml";
+  const std::string girder = "girder: ../library/bridge_cn_32m_box_girder.yaml";
+  std::string spans20 = "[32";
+  for (int i = 1; i < 20; ++i) spans20 += ",32";
+  spans20 += "]";
+  const Result ok = runHstsim("validate " + c + " --set 'line.sections=[{from: 0, to: 640, structure: viaduct, " + girder + ", spans: " + spans20 +
+                              "}, {from: 640, to: 2000, structure: embankment}]'");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  // The case's bridge had 16 spans; the line's viaduct has 20.
+  EXPECT_NE(ok.out.find("bridge:\n  spans: [32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32]"), std::string::npos) << ok.out.substr(0, 600);
+  const Result cross = runHstsim("validate " + c + " --set 'line.sections=[{from: 0, to: 160, structure: viaduct, " + girder +
+                                 ", spans: [32,32,32,32,32]}, {from: 160, to: 2000, structure: embankment}]'");
+  EXPECT_EQ(cross.code, 1);
+  EXPECT_NE(cross.err.find("crh380a_8car_viaduct_350kmh.yaml:56:3: track: the model's window 2.25 .. 453.056 m crosses the boundary at 160 m between viaduct and embankment"),
+            std::string::npos)
+      << cross.err;
+}
