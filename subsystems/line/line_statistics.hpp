@@ -83,8 +83,7 @@ class LineStatistics final : public OutputRecorder {
   std::vector<std::string> car_names_;
   std::vector<double> car_chainage_;      // current row's chainage per car
   long km0_ = 0, km_count_ = 0;
-  // [bin kind][bin][car][1 + kCount]: samples, then the maxima; sized when a car appears
-  // (at declaration, never per row).
+  // [bin kind][bin][car][1 + kCount]: samples, then the maxima; sized at construction.
   std::array<std::vector<double>, 2> acc_;
   std::unordered_set<int> fields_;       // snapshot series: never dropped (their own window)
   bool keep_row_ = true, count_row_ = true;
