@@ -327,22 +327,25 @@ def line_statistics(run, outdir: Path, report=None) -> list[Path]:
     km = df.groupby("km_from")
     centre = (np.array(sorted(km.groups)) + 500.0) / 1000.0
     worst = km.max(numeric_only=True)
+    # Viaducts and tunnels where they are (the sections' table), within the kms drawn.
+    spans = []
+    if "statistics/per_section" in run.tables:
+        sec = stats.line_statistics(run, "per_section").drop_duplicates("section")
+        lo, hi = df["km_from"].min(), df["km_to"].max()
+        spans = [(max(r["from"], lo), min(r["to"], hi), r["structure"]) for _, r in sec.iterrows()
+                 if r["structure"] in ("viaduct", "tunnel") and r["to"] > lo and r["from"] < hi]
     for ax, (col, label, scale) in zip(axes, panels):
         for car, d in df.groupby("car"):
-            ax.plot((d["km_from"] + 500.0) / 1000.0, d[col] * scale, lw=0.4, color="0.6")
-        ax.plot(centre, worst[col].to_numpy() * scale, "o-", ms=2.5, lw=0.9, label="largest over the cars")
+            ax.plot((d["km_from"] + 500.0) / 1000.0, d[col] * scale, lw=0.4, color="0.6", drawstyle="steps-mid")
+        ax.plot(centre, worst[col].to_numpy() * scale, "o-", ms=2.5, lw=0.9, label="largest over the cars", drawstyle="steps-mid")
         if col in stats.LINE_LIMITS:
             ax.axhline(stats.LINE_LIMITS[col] * scale, color="k", ls="--", lw=1, label="limit")
-        for k, row in worst.iterrows():
-            x0 = k / 1000.0
-            if row["viaduct_m"] > 0:
-                ax.axvspan(x0, x0 + row["viaduct_m"] / 1000.0, color="tab:blue", alpha=0.08, lw=0)
-            if row["tunnel_m"] > 0:
-                ax.axvspan(x0 + 1.0 - row["tunnel_m"] / 1000.0, x0 + 1.0, color="k", alpha=0.10, lw=0)
+        for a, b, structure in spans:
+            ax.axvspan(a / 1000.0, b / 1000.0, color="tab:blue" if structure == "viaduct" else "k", alpha=0.08 if structure == "viaduct" else 0.12, lw=0)
         ax.set_ylabel(label, fontsize=8)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7, loc="upper right")
-    axes[-1].set_xlabel("km (car centre's chainage; shaded: the km's viaduct metres blue, tunnel grey, drawn from the km's start / end)")
+    axes[-1].set_xlabel("chainage [km] (each km's maxima over its width, by the car centre's chainage; grey lines: each car; shaded: viaducts blue, tunnels grey)")
     fig.suptitle(_title(run, "per-km maxima of the running-safety indices (unfiltered output rows)"), fontsize=9)
     fig.tight_layout()
     return [_save(fig, outdir / "line_statistics.png")]
