@@ -70,8 +70,8 @@ std::string exact(double x) {
 }
 
 // The pieces of study.split from the case (a multibody train at its prescribed speed): each
-// piece's start is shifted from the case's by a whole number of output intervals, so that its
-// output rows (and integrator steps) fall at the same chainages as the unsplit run's.
+// piece's start is shifted from the case's by a whole number of segments, so that its output
+// rows, integrator steps and segment restarts fall at the same chainages as the unsplit run's.
 std::vector<Variant> splitVariants(const fs::path& case_file, const std::vector<Override>& common, Split& sp, const io::Mark& mark) {
   std::vector<std::string> args;
   for (const Override& o : common) args.push_back(o.key + "=" + o.value);
@@ -91,9 +91,14 @@ std::vector<Variant> splitVariants(const fs::path& case_file, const std::vector<
   for (int i = 0; i < sp.pieces; ++i) {
     const double from = i == 0 ? L0 : sp.cut[static_cast<std::size_t>(i)] - sp.run_in;
     const double to = i + 1 == sp.pieces ? L1 : std::min(L1, sp.cut[static_cast<std::size_t>(i) + 1] + train);
-    const double k = std::round((from - L0) / (V * dt));  // whole output intervals from the case's start
-    const double start = mt.start + V * dt * k;
-    const double steps = std::ceil((to - (start + V * t0)) / (V * c.checkpoint.segment));
+    // Whole segments from the case's start (a segment is a whole number of output intervals and
+    // macro steps): the piece's rows, steps and integrator restarts fall where the unsplit run's do.
+    const double seg = c.checkpoint.segment;
+    const double k = std::round((from - L0) / (V * seg));
+    const double start = mt.start + V * seg * k;
+    // The last piece ends where the case does (the same last row); the others a whole segment on.
+    const double steps = i + 1 == sp.pieces ? std::round(c.simulation.duration / seg) - k : std::ceil((to - (start + V * t0)) / (V * seg));
+    (void)dt;
     Variant v;
     v.overrides = common;
     v.overrides.push_back({"multibody_train.start", exact(start)});

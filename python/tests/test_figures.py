@@ -14,8 +14,8 @@ PYTHON_DIR = Path(__file__).resolve().parents[1]
 
 EXPECTED = {
     "quickstart": ["bridge"],
-    "vehicle": ["running_safety", "irregularity"],
-    "train_track_bridge": ["running_safety", "bridge", "track", "irregularity"],
+    "vehicle": ["running_safety", "irregularity", "line_statistics"],
+    "train_track_bridge": ["running_safety", "bridge", "track", "irregularity", "line_statistics"],
     "pantograph": ["contact_force"],
 }
 

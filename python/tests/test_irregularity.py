@@ -9,7 +9,8 @@ def test_irregularity_table_follows_its_spectrum(run_dirs, hstsim_bin):
     from hstsim.figures import welch_psd
 
     run = hstsim.open_run(run_dirs("vehicle"), binary=hstsim_bin)
-    assert run.tables == ["line/irregularity", "line/irregularity_spectrum"]
+    # (and the cars' per-km statistics, written by every run with cars)
+    assert run.tables == ["line/irregularity", "line/irregularity_spectrum", "statistics/per_km"]
     assert "line/irregularity" not in run.names  # not a time series
     t = run.table("line/irregularity")
     sp = run.table("line/irregularity_spectrum")
