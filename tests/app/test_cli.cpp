@@ -358,8 +358,12 @@ TEST(Cli, ShippedCasesAreValid) {
   const fs::path root = fs::path(HSTSIM_SOURCE_DIR) / "cases";
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     if (e.path().extension() != ".yaml" || e.path().string().find("/library/") != std::string::npos) continue;
-    // cases/studies holds studies (hstsim sweep): each variant must be a valid case.
-    const bool study = e.path().string().find("/studies/") != std::string::npos;
+    // cases/studies holds studies (hstsim sweep): each variant must be a valid case; so do
+    // split studies elsewhere (a top-level `study:`). cases/lines also holds line files (no
+    // top-level `case:`): includes of the cases beside them, validated through those.
+    const std::string text = "\n" + slurp(e.path());
+    const bool study = e.path().string().find("/studies/") != std::string::npos || text.find("\nstudy:") != std::string::npos;
+    if (!study && e.path().string().find("/lines/") != std::string::npos && text.find("\ncase:") == std::string::npos) continue;
     const Result r = runHstsim((study ? "sweep --check '" : "validate '") + e.path().string() + "'");
     EXPECT_EQ(r.code, 0) << e.path() << "\n" << r.err;
   }
