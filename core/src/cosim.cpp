@@ -140,6 +140,7 @@ void Scheduler::decideBeside() {
   const std::size_t n = components_.size();
   beside_.assign(n, false);
   in_flight_.assign(n, false);
+  beside_order_.clear();
   if (settings_.order != SchedulerOrder::kGaussSeidel) return;
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -155,8 +156,13 @@ void Scheduler::decideBeside() {
     }
     if (touched_between) continue;
     beside_[i] = true;
+    beside_order_.push_back(i);
     any = true;
   }
+  // Posted in the order of their joins (shortest interval first), so that a join does not wait
+  // behind a longer advance posted at the same step (the worker runs them in order).
+  std::stable_sort(beside_order_.begin(), beside_order_.end(),
+                   [&](std::size_t a, std::size_t b) { return components_[a]->advanceInterval() < components_[b]->advanceInterval(); });
   if (any && settings_.threads > 1) {
     worker_ = std::make_unique<Worker>(n);
     omp_set_num_threads(settings_.threads - 1);
@@ -256,10 +262,10 @@ void Scheduler::stepGaussSeidel(double t, double h) {
     components_[i]->advance(t, h);
     advance_seconds_[i] += std::chrono::duration<double>(clock::now() - t1).count();
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!beside_[i]) continue;
+  for (const std::size_t i : beside_order_)
+    if ((step_ + 1) % components_[i]->advanceInterval() == 0) joinBeside(i);  // its interval ends with this step
+  for (const std::size_t i : beside_order_) {
     const std::int64_t every = components_[i]->advanceInterval();
-    if ((step_ + 1) % every == 0) joinBeside(i);  // the interval ends with this step
     if (step_ % every != 0) continue;
     // Its interval starts here: the self-paced call it would make at the interval's last step.
     const double t_last = timeAt(step_ + every - 1);

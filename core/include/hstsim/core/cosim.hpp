@@ -189,6 +189,7 @@ class Scheduler {
   std::vector<std::exception_ptr> errors_;  // Jacobi: one slot per component for exceptions thrown in parallel
   std::vector<bool> beside_;                // per component: runs beside (Gauss–Seidel, threads > 1)
   std::vector<bool> in_flight_;             // per component: an advance running on the worker
+  std::vector<std::size_t> beside_order_;   // the components running beside, by advance interval
   double beside_wait_seconds_ = 0;
   std::unique_ptr<Worker> worker_;
   std::int64_t step_ = 0;
