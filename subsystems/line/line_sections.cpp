@@ -134,8 +134,15 @@ std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSecti
     for (int c = 0; c < 4; ++c) comps[static_cast<std::size_t>(c)][static_cast<std::size_t>(j)] = (1.0 - w) * value(fa, c, j) + w * value(fb, c, j);
   }
   std::string source = "line sections:";
-  for (std::size_t f = 0; f < fields.size(); ++f) source += (f ? "," : "") + std::string(" seed ") + std::to_string(fields[f].seed);
-  source += " (blend " + detail::num(blend) + " m)";
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "..." + std::string&&.
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    if (f) source += ",";
+    source += " seed ";
+    source += std::to_string(fields[f].seed);
+  }
+  source += " (blend ";
+  source += detail::num(blend);
+  source += " m)";
   return TrackIrregularity(s0, h, std::move(comps), source);
 }
 

@@ -46,10 +46,7 @@ struct SectionIrregularity {
   template <class V>
   void visit(V& v) {
     namespace s = schema;
-    v.choice("spectrum", spectrum,
-             {{"chinese_hsr", IrregularitySpectrum::kChineseHsr}, {"german_low", IrregularitySpectrum::kGermanLow},
-              {"german_high", IrregularitySpectrum::kGermanHigh}},
-             {"-", "PSD of this section's irregularity (TB/T 3352-2014 ballastless, German low / high)"});
+    visitSpectrum(v, spectrum, "PSD of this section's irregularity (TB/T 3352-2014 ballastless, German low / high)");
     v.optional("seed", seed, {"-", "Seed of this section's random phases"}, s::atLeast(0));
     v.optional("scale", scale, {"-", "Amplitude factor"}, s::nonNegative());
   }

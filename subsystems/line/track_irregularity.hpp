@@ -28,6 +28,15 @@ enum IrregularityComponent : int { kVertical = 0, kAlignment = 1, kCrossLevel = 
 // the height difference 2bφ (×4b²).
 double irregularityPsd(IrregularitySpectrum spectrum, IrregularityComponent component, double f);
 
+// The `spectrum` key, with the names every irregularity section uses.
+template <class V>
+void visitSpectrum(V& v, IrregularitySpectrum& spectrum, const char* description) {
+  v.choice("spectrum", spectrum,
+           {{"chinese_hsr", IrregularitySpectrum::kChineseHsr}, {"german_low", IrregularitySpectrum::kGermanLow},
+            {"german_high", IrregularitySpectrum::kGermanHigh}},
+           {"-", description});
+}
+
 struct IrregularityConfig {
   IrregularitySpectrum spectrum = IrregularitySpectrum::kChineseHsr;
   std::uint64_t seed = 1;         // recorded in the results; same seed, same line
@@ -41,10 +50,7 @@ struct IrregularityConfig {
   template <class V>
   void visit(V& v) {
     namespace s = schema;
-    v.choice("spectrum", spectrum,
-             {{"chinese_hsr", IrregularitySpectrum::kChineseHsr}, {"german_low", IrregularitySpectrum::kGermanLow},
-              {"german_high", IrregularitySpectrum::kGermanHigh}},
-             {"-", "PSD: TB/T 3352-2014 ballastless high-speed, or the German low / high interference spectra"});
+    visitSpectrum(v, spectrum, "PSD: TB/T 3352-2014 ballastless high-speed, or the German low / high interference spectra");
     int seed_value = static_cast<int>(seed);
     v.optional("seed", seed_value, {"-", "Seed of the random phases (the same seed gives the same line)"}, s::atLeast(0));
     seed = static_cast<std::uint64_t>(seed_value);

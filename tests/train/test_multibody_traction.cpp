@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "../vehicle/vehicle_fixtures.hpp"
+#include "multibody_fixture.hpp"
 #include "coupling/wheel_rail/creep_force.hpp"
 #include "coupling/wheel_rail/hertz.hpp"
 #include "hstsim/io/config_tree.hpp"
@@ -23,22 +23,9 @@ namespace wr = hstsim::wheel_rail;
 
 namespace {
 
-MultibodyTrainConfig trainConfig(const std::string& extra) {
-  const std::string text = "include: ../library/train_crh380a_multibody.yaml\n" + extra;
-  MultibodyTrainConfig c;
-  io::readConfig(io::ConfigTree::parse(text, vehicle_test::sourcePath("cases/train/test_multibody.yaml")), c);
-  return c;
-}
-
-struct Fixture {
-  wr::TableVehicleContact contact{vehicle_test::crh380aContact()};
-  line::Alignment straight{line::AlignmentConfig{}};
-};
-
-Fixture& fixture() {
-  static Fixture f;
-  return f;
-}
+using multibody_test::Fixture;
+using multibody_test::fixture;
+using multibody_test::trainConfig;
 
 // One motor car, four motored axles, torque-source motors; the whole train's effort `force`
 // (constant envelope) reached through the driver's rate-limited notch from t = 0.

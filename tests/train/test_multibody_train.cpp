@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "../vehicle/vehicle_fixtures.hpp"
+#include "multibody_fixture.hpp"
 #include "hstsim/io/config_tree.hpp"
 #include "hstsim/io/config_visitors.hpp"
 #include "subsystems/train/multibody_train.hpp"
@@ -22,23 +22,9 @@ namespace wr = hstsim::wheel_rail;
 
 namespace {
 
-// A train section read through the case reader (the library file by include), plus `extra`.
-MultibodyTrainConfig trainConfig(const std::string& extra) {
-  const std::string text = "include: ../library/train_crh380a_multibody.yaml\n" + extra;
-  MultibodyTrainConfig c;
-  io::readConfig(io::ConfigTree::parse(text, vehicle_test::sourcePath("cases/train/test_multibody.yaml")), c);
-  return c;
-}
-
-struct Fixture {
-  wr::TableVehicleContact contact{vehicle_test::crh380aContact()};
-  line::Alignment straight{line::AlignmentConfig{}};
-};
-
-Fixture& fixture() {
-  static Fixture f;  // the contact table is built once for all tests
-  return f;
-}
+using multibody_test::Fixture;
+using multibody_test::fixture;
+using multibody_test::trainConfig;
 
 }  // namespace
 
