@@ -20,6 +20,17 @@ namespace {
 using namespace hstsim;
 using hstsim::test::TrackRun;
 
+// Σ of both rails' longitudinal fastener forces on their seats (N, +x).
+double longitudinalFastenerSum(const track::Rail& rails) {
+  double sum = 0;
+  std::vector<track::FastenerForce> f(rails.model().supportCount());
+  for (int r = 0; r < 2; ++r) {
+    rails.fastenerForces(r, f);
+    for (const track::FastenerForce& ff : f) sum += ff.longitudinal;
+  }
+  return sum;
+}
+
 // Three slabs on an embankment, loads vertical: small enough for a monolithic reference.
 track::TrackConfig embankmentTrack(int slabs = 3) {
   track::TrackConfig c;
@@ -159,15 +170,7 @@ TEST(TrackCoupled, BrakingForceOfAStandingAxleReachesTheSubgrade) {
   axle.braking_ratio = mu;
   TrackRun run(cfg, nullptr, 1e-4, &axle, nullptr);
   const track::RailModal& rm = run.rails->model();
-  auto fastenerSum = [&] {
-    double sum = 0;
-    std::vector<track::FastenerForce> f(rm.supportCount());
-    for (int r = 0; r < 2; ++r) {
-      run.rails->fastenerForces(r, f);
-      for (const track::FastenerForce& ff : f) sum += ff.longitudinal;
-    }
-    return sum;
-  };
+  auto fastenerSum = [&] { return longitudinalFastenerSum(*run.rails); };
   const double u0 = run.rails->railMotion(0, x).longitudinal, sum0 = fastenerSum();
   for (int k = 0; k < 2500; ++k) run.scheduler->step();
   const auto& sm = run.structure->model();
@@ -627,16 +630,7 @@ TEST(TrackCoupled, BrakingForceOfAStandingAxleOnTheViaductReachesTheFixedBearing
   moving_loads::MovingLoadConfig axle = standingAxle(48.02, P);
   axle.braking_ratio = mu;
   TrackRun run(tc, &vc, 1e-4, &axle, nullptr);
-  const track::RailModal& rm = run.rails->model();
-  auto fastenerSum = [&] {
-    double sum = 0;
-    std::vector<track::FastenerForce> f(rm.supportCount());
-    for (int r = 0; r < 2; ++r) {
-      run.rails->fastenerForces(r, f);
-      for (const track::FastenerForce& ff : f) sum += ff.longitudinal;
-    }
-    return sum;
-  };
+  auto fastenerSum = [&] { return longitudinalFastenerSum(*run.rails); };
   const auto& sm = run.structure->model();
   const bridge::ViaductModel& b = *sm.viaduct();
   auto bearings = [&](std::vector<double>* per_support) {
