@@ -1,5 +1,5 @@
 # app/: the composition root (case assembly, run loop, report) and the hstsim executable.
-add_library(hstsim_app simulation.cpp runner.cpp progress.cpp report.cpp sweep.cpp line_table.cpp wheelrail_command.cpp stability_command.cpp cwc_command.cpp)
+add_library(hstsim_app case_config_io.cpp simulation.cpp runner.cpp progress.cpp report.cpp sweep.cpp line_table.cpp wheelrail_command.cpp stability_command.cpp cwc_command.cpp)
 target_include_directories(hstsim_app PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(hstsim_app
   PUBLIC hstsim_coupling hstsim_subsystems hstsim_io hstsim_core nlohmann_json::nlohmann_json

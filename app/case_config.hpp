@@ -12,6 +12,7 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
+#include "hstsim/io/config_visitors.hpp"
 #include "coupling/aero_car/aero_loads_on_cars.hpp"
 #include "coupling/fsi/fsi_config.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
@@ -883,3 +884,11 @@ inline StepPlan stepPlan(const CaseConfig& c) {
 }
 
 }  // namespace hstsim::app
+
+// The schema walks over the whole case are instantiated once, in case_config_io.cpp: each
+// translation unit that instantiated them itself spent ≈ 40 s of its -O3 compile on them.
+namespace hstsim::io {
+extern template void readConfig<app::CaseConfig>(const ConfigNode&, app::CaseConfig&, const std::string&);
+extern template std::string writeConfig<app::CaseConfig>(const app::CaseConfig&);
+extern template std::string documentSchema<app::CaseConfig>(const app::CaseConfig&, const std::string&);
+}  // namespace hstsim::io

@@ -4,6 +4,10 @@
 function(hstsim_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  # One translation unit per test executable: a test source spends most of its compile parsing the
+  # project's headers and instantiating the same templates, so sources compiled together pay it
+  # once (the default suite's build is most of its time on a 2-core machine).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main hstsim_project_options)
   target_compile_definitions(${name} PRIVATE
     HSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HSTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

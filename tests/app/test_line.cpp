@@ -23,8 +23,8 @@ namespace {
 
 using Result = hstsim::test::CliResult;
 
-fs::path scratch(const std::string& name) { return hstsim::test::scratchPath("hstsim_line", name); }
-Result runHstsim(const std::string& args, const std::string& env = "") {
+fs::path lineScratch(const std::string& name) { return hstsim::test::scratchPath("hstsim_line", name); }
+Result runLineCli(const std::string& args, const std::string& env = "") {
   return hstsim::test::runCli("hstsim_line", HSTSIM_EXE, args, env, HSTSIM_APP_TEST_DIR);
 }
 const std::string kLine = "cases/line_short.yaml";
@@ -47,8 +47,8 @@ void expectSameTable(const fs::path& a, const fs::path& b, const std::string& pa
 // One run with full series shared by the tests below (≈ 5 s).
 const fs::path& fullRun() {
   static const fs::path dir = [] {
-    const fs::path d = scratch("full");
-    const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + d.string() + "'");
+    const fs::path d = lineScratch("full");
+    const Result r = runLineCli("run " + kLine + " -q --overwrite -o '" + d.string() + "'");
     EXPECT_EQ(r.code, 0) << r.err;
     return d;
   }();
@@ -123,8 +123,8 @@ TEST(Line, PerKmMaximaEqualTheMaximaOfTheFullSeries) {
 // output.series_range keeps the time series only while the lead car is in the range; the
 // statistics come from every row all the same (bitwise the full run's).
 TEST(Line, SeriesRangeLeavesTheStatisticsUnchanged) {
-  const fs::path ranged = scratch("ranged");
-  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + ranged.string() + "' --set 'output.series_range=[400, 600]'");
+  const fs::path ranged = lineScratch("ranged");
+  const Result r = runLineCli("run " + kLine + " -q --overwrite -o '" + ranged.string() + "' --set 'output.series_range=[400, 600]'");
   ASSERT_EQ(r.code, 0) << r.err;
   expectSameTable(results(fullRun()), results(ranged), "statistics/per_km");
   expectSameTable(results(fullRun()), results(ranged), "statistics/per_section");
@@ -140,10 +140,10 @@ TEST(Line, SeriesRangeLeavesTheStatisticsUnchanged) {
 // kill -9 between checkpoints, then `hstsim restart`: the statistics' accumulators come back from
 // the checkpoint, so the tables (and every series) are bitwise those of the uninterrupted run.
 TEST(Line, StatisticsRestartBitwiseAfterKill9) {
-  const fs::path killed = scratch("killed");
-  const Result k = runHstsim("run " + kLine + " -q --overwrite -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=5517");
+  const fs::path killed = lineScratch("killed");
+  const Result k = runLineCli("run " + kLine + " -q --overwrite -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=5517");
   EXPECT_EQ(k.code, 137) << k.err;
-  const Result kr = runHstsim("restart '" + killed.string() + "' -q");
+  const Result kr = runLineCli("restart '" + killed.string() + "' -q");
   ASSERT_EQ(kr.code, 0) << kr.err;
   hstsim::test::expectIdenticalResults(results(fullRun()), results(killed));
   expectSameTable(results(fullRun()), results(killed), "statistics/per_km");
@@ -155,8 +155,8 @@ TEST(Line, StatisticsRestartBitwiseAfterKill9) {
 // the same irregularity along the line (each section's field and the blends) and the same
 // statistics, bit for bit.
 TEST(Line, SectionsFromACsvTableRunLikeTheYamlSections) {
-  const fs::path csv = scratch("csv");
-  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + csv.string() +
+  const fs::path csv = lineScratch("csv");
+  const Result r = runLineCli("run " + kLine + " -q --overwrite -o '" + csv.string() +
                              "' --set line.sections=[] --set line.sections_table=line_short_sections.csv");
   ASSERT_EQ(r.code, 0) << r.err;
   expectSameTable(results(fullRun()), results(csv), "line/irregularity");
@@ -194,11 +194,11 @@ TEST(Line, SectionIrregularitiesJoinWithoutSteps) {
 // piece's kms is that first km's measured residual with a margin of about 2 (a run-in shorter
 // than the transient's decay would show up at once as a difference of per cent).
 TEST(Line, SplitRunJoinsToTheUnsplitStatisticsAwayFromTheRunIn) {
-  const fs::path split = scratch("split"), ref = scratch("split_ref");
+  const fs::path split = lineScratch("split"), ref = lineScratch("split_ref");
   fs::remove_all(split);
-  const Result s = runHstsim("sweep cases/line_split_study.yaml -q -j 2 -o '" + split.string() + "'");
+  const Result s = runLineCli("sweep cases/line_split_study.yaml -q -j 2 -o '" + split.string() + "'");
   ASSERT_EQ(s.code, 0) << s.err;
-  const Result r = runHstsim("run " + kLine + " -q --overwrite -o '" + ref.string() +
+  const Result r = runLineCli("run " + kLine + " -q --overwrite -o '" + ref.string() +
                              "' --set 'multibody_train.formation=[motor]' --set multibody_train.partitions=1 --set simulation.duration=39.0 --set checkpoint.interval=5.0");
   ASSERT_EQ(r.code, 0) << r.err;
   const hstsim::io::ResultsReader rr(results(ref));
@@ -242,12 +242,12 @@ TEST(Line, TrackModelTakesItsStructureFromTheLineSections) {
   std::string spans20 = "[32";
   for (int i = 1; i < 20; ++i) spans20 += ",32";
   spans20 += "]";
-  const Result ok = runHstsim("validate " + c + " --set 'line.sections=[{from: 0, to: 640, structure: viaduct, " + girder + ", spans: " + spans20 +
+  const Result ok = runLineCli("validate " + c + " --set 'line.sections=[{from: 0, to: 640, structure: viaduct, " + girder + ", spans: " + spans20 +
                               "}, {from: 640, to: 2000, structure: embankment}]'");
   ASSERT_EQ(ok.code, 0) << ok.err;
   // The case's bridge had 16 spans; the line's viaduct has 20.
   EXPECT_NE(ok.out.find("bridge:\n  spans: [32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32, 32]"), std::string::npos) << ok.out.substr(0, 600);
-  const Result cross = runHstsim("validate " + c + " --set 'line.sections=[{from: 0, to: 160, structure: viaduct, " + girder +
+  const Result cross = runLineCli("validate " + c + " --set 'line.sections=[{from: 0, to: 160, structure: viaduct, " + girder +
                                  ", spans: [32,32,32,32,32]}, {from: 160, to: 2000, structure: embankment}]'");
   EXPECT_EQ(cross.code, 1);
   EXPECT_NE(cross.err.find("crh380a_8car_viaduct_350kmh.yaml:56:3: track: the model's window 2.25 .. 453.056 m crosses the boundary at 160 m between viaduct and embankment"),

@@ -16,10 +16,9 @@ namespace {
 
 using namespace hstsim::ground_motion;
 
-const std::string kData = HSTSIM_TEST_DATA_DIR;
 
 AccelerationRecord elCentro() {
-  const auto a = hstsim::io::readAccelerogram(kData + "/elcentro_1940_S90W_USACA47.035.txt", "caltech_vol2");
+  const auto a = hstsim::io::readAccelerogram(std::string(HSTSIM_TEST_DATA_DIR) + "/elcentro_1940_S90W_USACA47.035.txt", "caltech_vol2");
   return {a.dt, a.acceleration};
 }
 
@@ -143,7 +142,7 @@ TEST(GroundMotion, WavePassageShiftsTheRecord) {
 }
 
 TEST(GroundMotion, BothDirectionsAndBadInput) {
-  const std::string f = kData + "/imperial_valley_1979_elcentro_fn_fp.txt";
+  const std::string f = std::string(HSTSIM_TEST_DATA_DIR) + "/imperial_valley_1979_elcentro_fn_fp.txt";
   const auto fn = hstsim::io::readAccelerogram(f, "two_column", "FN");
   const auto fp = hstsim::io::readAccelerogram(f, "two_column", "FP");
   GroundMotionConfig c;

@@ -23,7 +23,6 @@ using hstsim::Index;
 using hstsim::SparseMatrix;
 using hstsim::Vector;
 using namespace hstsim::track;
-constexpr double kPi = std::numbers::pi;
 
 // Static modal solution under the model's loads: K plus the fasteners' blocks (on the track
 // layout the fasteners couple only aliased wave numbers, the dropped Gram entries are round-off).
@@ -82,7 +81,7 @@ TEST(RailAxial, StaticPointForceMatchesTheBarOnAnElasticFoundation) {
     double tail = 0;
     const double L = c.window_length, xi = x0 - c.start;
     for (int kk = n + 1; kk <= 400000; ++kk) {
-      const double a = kk * kPi / L, sn = std::sin(a * xi);
+      const double a = kk * std::numbers::pi / L, sn = std::sin(a * xi);
       tail += 2 * F / L * sn * sn / (EA * a * a);
     }
     const double u = model.railMotion(0, x0, q, zero).longitudinal;
@@ -138,7 +137,7 @@ TEST(RailAxial, EccentricForceBendsTheRailAsAMomentOnAWinklerBeam) {
   const Vector zero = Vector::Zero(model.dofCount());
   const double Mpsi = -h * Fx;
   auto closed = [&](double x) { return Mpsi * beta * beta / k * std::exp(-beta * std::abs(x)) * std::sin(beta * x); };
-  const double xp = kPi / (4 * beta);
+  const double xp = std::numbers::pi / (4 * beta);
   const double ahead = model.railMotion(0, x0 + xp, q, zero).vertical, behind = model.railMotion(0, x0 - xp, q, zero).vertical;
   const double at = model.railMotion(0, x0, q, zero).vertical;
   std::printf("pitch moment %.0f N m: beta = %.4f 1/m, w(+pi/4beta) modal %.6e vs %.6e m (%+.3f %%), w(-pi/4beta) %.6e vs %.6e m, "

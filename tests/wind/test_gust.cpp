@@ -13,7 +13,6 @@
 namespace hstsim::wind {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 WindConfig crosswindWith(GustShape shape) {
   WindConfig w;
@@ -58,12 +57,12 @@ TEST(Gust, ChineseHatReducesToTheExponentialAtThePeakTime) {
   w.gust->chinese_hat.characteristic_frequency = 0.05;
   w.gust->chinese_hat.space_decay = 1.3;
   const Gust g(*w.gust, w.mean);
-  const double lg = 20.0 / (2 * kPi * 0.05 * 1.3);
+  const double lg = 20.0 / (2 * std::numbers::pi * 0.05 * 1.3);
   for (double s : {-300.0, -40.0, 0.0, 12.5, 170.0}) EXPECT_NEAR(g.at(0.0, 500.0 + s).speed, 9.0 * std::exp(-std::abs(s) / lg), 1e-12);
   w.gust->stationary = false;
   w.gust->peak_time = 2.0;
   const Gust gt(*w.gust, w.mean);
-  const double at = 1.0 * 2 * kPi * 0.05;
+  const double at = 1.0 * 2 * std::numbers::pi * 0.05;
   EXPECT_NEAR(gt.at(5.0, 500.0).speed, 9.0 * std::exp(-3.0 * at), 1e-12);
   EXPECT_NEAR(gt.at(5.0, 560.0).speed, 9.0 * std::exp(-std::hypot(3.0 * at, 60.0 / lg)), 1e-12);
   // Its extent (1 % of the peak): 2 ln(100) ℓ_g.
@@ -85,7 +84,7 @@ TEST(Gust, TableEqualToTheChineseHatGivesTheSameField) {
     tabulated.gust->table_speed.push_back(hat.at(0.0, 500.0 + s).speed);
   }
   const auto fa = makeWindField(analytic), ft = makeWindField(tabulated);
-  const double lg = 20.0 / (2 * kPi * 0.1);
+  const double lg = 20.0 / (2 * std::numbers::pi * 0.1);
   for (std::size_t i = 0; i < tabulated.gust->table_position.size(); i += 7) {
     const double s = 500.0 + tabulated.gust->table_position[i];
     for (double z : {2.0, 4.0, 9.0}) {
@@ -145,10 +144,10 @@ TEST(Gust, TableDirectionTurnsTheWind) {
   w.gust->table_direction = {0.0, -30.0, 0.0};
   const auto f = makeWindField(w);
   const AirVelocity a = f->velocity(0, 500.0, 4.0);
-  EXPECT_NEAR(a.x, -26.0 * std::cos(60.0 * kPi / 180), 1e-12);
-  EXPECT_NEAR(a.y, -26.0 * std::sin(60.0 * kPi / 180), 1e-12);
+  EXPECT_NEAR(a.x, -26.0 * std::cos(60.0 * std::numbers::pi / 180), 1e-12);
+  EXPECT_NEAR(a.y, -26.0 * std::sin(60.0 * std::numbers::pi / 180), 1e-12);
   const AirVelocity b = f->velocity(0, 525.0, 4.0);  // half way: Δu = 3, Δβ = −15°
-  EXPECT_NEAR(std::atan2(-b.y, -b.x) * 180 / kPi, 75.0, 1e-12);
+  EXPECT_NEAR(std::atan2(-b.y, -b.x) * 180 / std::numbers::pi, 75.0, 1e-12);
   EXPECT_NEAR(std::hypot(b.x, b.y), 23.0, 1e-12);
   const AirVelocity c = f->velocity(0, 600.0, 4.0);  // outside: the mean wind
   EXPECT_NEAR(c.x, 0.0, 1e-12);
