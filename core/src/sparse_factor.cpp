@@ -1,5 +1,7 @@
 #include "sparse_factor.hpp"
 
+#include <algorithm>
+
 #include <cholmod.h>
 #include <klu.h>
 
@@ -174,11 +176,29 @@ int SparseFactor::status() const { return impl_->kind == LinearSolver::kKlu ? im
 
 bool isSymmetric(const SparseMatrix& A, double tol) {
   if (A.rows() != A.cols()) return false;
-  const SparseMatrix At = A.transpose();
+  // Entry by entry against its mirror (binary search in the mirror's column; Eigen keeps the
+  // row indices of a compressed column sorted): no transpose, no allocation — this runs at every
+  // sliding-window shift on matrices of ~1e5 entries. Same test as max|A − Aᵀ| ≤ tol·max|A|.
   const double scale = A.nonZeros() ? Eigen::Map<const Vector>(A.valuePtr(), A.nonZeros()).cwiseAbs().maxCoeff() : 0.0;
-  const SparseMatrix D = A - At;
-  if (D.nonZeros() == 0) return true;
-  return Eigen::Map<const Vector>(D.valuePtr(), D.nonZeros()).cwiseAbs().maxCoeff() <= tol * scale;
+  const double bound = tol * scale;
+  if (!A.isCompressed()) {
+    const SparseMatrix D = A - SparseMatrix(A.transpose());
+    return D.nonZeros() == 0 || Eigen::Map<const Vector>(D.valuePtr(), D.nonZeros()).cwiseAbs().maxCoeff() <= bound;
+  }
+  const auto* outer = A.outerIndexPtr();
+  const auto* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  for (Index c = 0; c < A.outerSize(); ++c) {
+    for (auto k = outer[c]; k < outer[c + 1]; ++k) {
+      const Index r = inner[k];
+      const auto* first = inner + outer[r];
+      const auto* last = inner + outer[r + 1];
+      const auto* it = std::lower_bound(first, last, c);
+      const double mirror = (it != last && *it == c) ? value[it - inner] : 0.0;
+      if (std::abs(value[k] - mirror) > bound) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace hstsim::detail

@@ -415,6 +415,18 @@ TEST(StructuralIntegrator, CholmodRefusesAnUnsymmetricModel) {
   }
   s.linear_solver = LinearSolver::kKlu;  // KLU takes it
   EXPECT_NO_THROW(StructuralIntegrator("rotor", sys, s));
+  // Both mirror entries present: a difference of 1e-6 of the largest entry is refused, one of
+  // 2e-15 (round-off of an assembly, inside the check's 1e-13 relative tolerance) is taken.
+  s.linear_solver = LinearSolver::kCholmodSimplicial;
+  for (const double mirror : {1.0 + 2e-6, 1.0 + 4e-15}) {
+    TripletAssembler a(2);
+    a.add(0, 0, 2.0), a.add(1, 1, 2.0), a.add(0, 1, 1.0), a.add(1, 0, mirror);
+    sys.k_ = a.build();
+    if (mirror > 1.0 + 1e-9)
+      EXPECT_THROW(StructuralIntegrator("rotor", sys, s), std::invalid_argument);
+    else
+      EXPECT_NO_THROW(StructuralIntegrator("rotor", sys, s));
+  }
 }
 
 TEST(StructuralIntegrator, StageShortcutsOfStifflyAccurateTablesEqualArkodesSolves) {
