@@ -8,6 +8,14 @@ function(hstsim_add_gtest name)
   # project's headers and instantiating the same templates, so sources compiled together pay it
   # once (the default suite's build is most of its time on a 2-core machine).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # A source that replaces the global operator new (the allocation counters) stays a unit of its
+  # own: inlined into the tests' unit, GCC would pair its malloc/free against new/delete.
+  foreach(src ${T_SOURCES})
+    file(STRINGS ${src} replaces_new REGEX "operator new")
+    if(replaces_new)
+      set_source_files_properties(${src} TARGET_DIRECTORY ${name} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main hstsim_project_options)
   target_compile_definitions(${name} PRIVATE
     HSTSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HSTSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
