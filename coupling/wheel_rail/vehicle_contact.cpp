@@ -89,10 +89,21 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
     for (int i = 1; i < w.count; ++i) {
       const double Yi = sigma * (geometry_.wheelOffset() + w.points[i].yWheel);
       const double shift = (Yi - Yc) * (s.pose.roll - m.roll);
+      // The rim lies between the two points (its position is not stored). Where a point is born
+      // or dies (a saddle-node of the gap) the rim sits on that point, and its basin below the
+      // rim must stay empty there under any roll, or the rim rule loads a vanishing point and
+      // the wheel's force steps (tens of kN at 0.1 mm approach and a mrad of roll away from the
+      // table's; issue 19, the line's curves). So the rim's lever goes to the point whose basin
+      // closes: Y_rim = (b_i Y_c + b_c Y_i) / (b_c + b_i), with b the rigid basins' depths below
+      // the rim. Symmetric in the two points (the same approach whichever the table lists first)
+      // and midway for equal basins. It holds while the roll's shift stays below the dying or
+      // born point's rigid gap (S1002 / UIC60 1:40 at 1353 mm: 10 µm / 7.4 mm = 1.4 mrad at the
+      // death, 3.1 mrad at the birth): beyond, the tilted gap's minimum lives past the table's
+      // event, which the table at its rigid roll does not hold, and a step remains.
+      const double bc = w.points[0].penetration - w.points[i].rim, bi = w.points[i].penetration - w.points[i].rim;
+      const double toward = bc + bi > 0.0 ? bc / (bc + bi) : 0.5;
       s.wheel[side].points[i].penetration += shift;
-      // The rim lies between the two points (its position is not stored): taken midway, which
-      // is symmetric in the two, so its approach is the same whichever point the table lists first.
-      s.wheel[side].points[i].rim += 0.5 * shift;
+      s.wheel[side].points[i].rim += toward * shift;
     }
   }
   s.pose.y = y;

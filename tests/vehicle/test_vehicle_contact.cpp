@@ -253,6 +253,44 @@ TEST(VehicleContact, VerticalForceContinuousThroughTheTwoPointRegion) {
   }
 }
 
+TEST(VehicleContact, VerticalForceContinuousThroughTheTwoPointRegionUnderRoll) {
+  // A running wheelset is rolled away from the table's rigid roll (the rails' cross-level, the
+  // car's roll: ~1 mrad) and pressed beyond the static approach (dynamic loads). The second
+  // point's gap then moves with its own lever (7.4 mm from the first point's on the wheel), and
+  // where it is born (3.081 mm) or dies (3.953 mm) its basin below the rim must still be empty,
+  // or the rim rule loads a vanishing point and the wheel's force steps. Before the rim's lever
+  // followed the closing basin (issue 19: on the 100 km line's curves the outer wheels run in this
+  // band, at 3.3-3.5 mm, and stepped from 80 to 33 kN in one 0.25 ms step) the death stepped by
+  // 39 / 79 kN at 0.5 / 1 mrad (static approach) and 125 / 250 kN at twice it. Scan of the band
+  // at the table's rigid height and roll + Δroll (the rails' cross-level following, so each wheel
+  // stays pressed), both wheels, 75 nm apart: the largest change between neighbours must stay
+  // under 1 kN (1.5 % of the static load; the continuous slope's largest change there is
+  // 0.27 kN, at 3.898 mm with twice the static approach and 1 mrad).
+  const auto& c = crh380a();
+  const double d0 = c.staticApproach(65e3, 0.0), z00 = c.table().lookup(0.0).pose.z, b0 = c.table().nominalHalfSpan();
+  for (const double press : {1.0, 2.0})
+    for (const double droll : {-1e-3, -0.5e-3, 0.0, 0.5e-3, 1e-3})
+      for (int side = 0; side < 2; ++side) {
+        double worst = 0, at = 0, prev = -1;
+        for (int k = 0; k <= 16000; ++k) {
+          const double y = (side == 0 ? 1.0 : -1.0) * (2.9e-3 + k * 1.2e-3 / 16000);
+          const auto s = c.table().lookup(y);
+          vh::WheelsetMotion m;
+          m.static_approach = {d0, d0};
+          m.y = y, m.z = s.pose.z - z00 - (press - 1.0) * d0, m.roll = s.pose.roll + droll;
+          m.rail[0].vertical = b0 * droll, m.rail[1].vertical = -b0 * droll;
+          vh::WheelsetForces f;
+          c.evaluate(m, f);
+          const double q = f.wheel[side].force[2];
+          if (prev >= 0 && std::abs(q - prev) > worst) worst = std::abs(q - prev), at = y;
+          prev = q;
+        }
+        std::printf("%s wheel, roll %+.1f mrad from the table's, approach x %.0f: largest change %.3f kN (at y = %.5f mm)\n", side ? "right" : "left",
+                    1e3 * droll, press, worst / 1e3, 1e3 * at);
+        EXPECT_LT(worst, 1e3) << side << " " << droll << " " << press;
+      }
+}
+
 TEST(VehicleContact, TwoPointLoadSharingMatchesTheOnlineElasticContact) {
   // Through the two-point region (3.10 – 3.94 mm, both sides of the jump, and mirrored for the
   // right wheel) the table's wheel loads equal the exact geometry's at the same pressed pose.
