@@ -96,6 +96,12 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     if (!config_.track) scheduler_.add(*multibody_train_);
   }
   if (vehicle_ || multibody_train_) {
+    // The sections' adhesion zones reach every wheelset's creep forces (vehicle/car.hpp).
+    friction_zones_ = std::make_unique<line::FrictionZones>(config_.line->sections);
+    for (std::size_t i = 0; i < (vehicle_ ? vehicle_->carCount() : multibody_train_->carCount()); ++i)
+      (vehicle_ ? vehicle_->car(i) : multibody_train_->car(i)).setFrictionZones(friction_zones_.get());
+  }
+  if (vehicle_ || multibody_train_) {
     // Per-km and per-section maxima of the cars' running-safety indices, from their own rows.
     std::vector<std::string> names;
     const std::size_t n = vehicle_ ? vehicle_->carCount() : multibody_train_->carCount();

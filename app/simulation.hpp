@@ -119,6 +119,7 @@ class Simulation {
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<line::LineStatistics> statistics_;
+  std::unique_ptr<line::FrictionZones> friction_zones_;  // the line's adhesion zones under the cars' wheelsets
   double leadChainage() const;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
   std::unique_ptr<vehicle::Vehicle> vehicle_;

@@ -61,6 +61,25 @@ const LineSection& sectionAt(const std::vector<LineSection>& sections, double s)
   return *(it - 1);
 }
 
+FrictionZones::FrictionZones(const std::vector<LineSection>& sections) {
+  for (const LineSection& s : sections) {
+    if (s.friction_scale == 1.0) continue;
+    if (!from_.empty() && to_.back() == s.from && scale_.back() == s.friction_scale) {
+      to_.back() = s.to;
+      continue;
+    }
+    from_.push_back(s.from), to_.push_back(s.to), scale_.push_back(s.friction_scale);
+  }
+}
+
+double FrictionZones::at(double s) const {
+  // The last zone starting at or before s.
+  const auto it = std::upper_bound(from_.begin(), from_.end(), s);
+  if (it == from_.begin()) return 1.0;
+  const std::size_t k = static_cast<std::size_t>(it - from_.begin()) - 1;
+  return s < to_[k] ? scale_[k] : 1.0;
+}
+
 std::array<double, 3> structureLengths(const std::vector<LineSection>& sections, double s0, double s1) {
   std::array<double, 3> m{0, 0, 0};
   for (const LineSection& sec : sections) {

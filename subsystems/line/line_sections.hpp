@@ -9,8 +9,9 @@
 // section boundaries, the whole line's samples written to the results); the structures decide
 // the per-km statistics' structure columns on rigid track (the cars on rigid track do not feel a
 // viaduct's flexibility) and, for a track/bridge model, where its `bridge.start`/`bridge.spans`/
-// `track.foundation` come from (structureWindow). The friction scale is recorded per km; it does
-// not change the creep forces of the Polach laws, which take their own μ (creep_force.hpp).
+// `track.foundation` come from (structureWindow). The friction scale is the adhesion zone the
+// cars' wheelsets run on (FrictionZones: a factor on the contact's friction coefficient under
+// each wheelset, vehicle/car.hpp) and is recorded per km.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -125,6 +126,23 @@ std::array<double, 3> structureLengths(const std::vector<LineSection>& sections,
 // irregularity: nullopt (perfect rails).
 std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSection>& sections, const std::optional<IrregularityConfig>& base,
                                                      double blend);
+
+// The line's adhesion zones for the cars' contact: the sections' friction scales by chainage,
+// only the stretches whose scale is not 1 (neighbouring sections of one scale joined). A step at
+// a zone boundary, as the sections give it (no blend: a wet or contaminated stretch begins where
+// it begins; the contact patch, ~10 mm long, passes it within one step).
+class FrictionZones {
+ public:
+  explicit FrictionZones(const std::vector<LineSection>& sections);
+  // The factor at chainage s: the zone's scale in [from, to), 1 outside every zone (exactly, so
+  // a wheelset outside the zones keeps its bits). No allocation.
+  double at(double s) const;
+  bool empty() const { return from_.empty(); }
+  std::size_t size() const { return from_.size(); }
+
+ private:
+  std::vector<double> from_, to_, scale_;
+};
 
 // A track or bridge model's window on the line: the structure of the sections under
 // [s0, s1] when they are all of one kind — for a viaduct its first abutment and spans, joined

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hstsim/core/error.hpp"
+#include "subsystems/line/line_sections.hpp"
 
 namespace hstsim::vehicle {
 
@@ -43,6 +44,21 @@ void Car::setInitialState(const Vector& q, const Vector& v) {
 
 void Car::setFrameMotion(double t0, double chainage, double speed, double acceleration) {
   free_ = {true, t0, chainage, speed, acceleration};
+}
+
+void Car::setFrictionZones(const line::FrictionZones* zones) {
+  zones_ = zones && !zones->empty() ? zones : nullptr;
+  friction_effective_.assign(friction_scale_.size(), 1.0);
+}
+
+const double* Car::frictionAt(double t) const {
+  if (!zones_) return friction_scale_.data();
+  const double s = chainageAt(t);
+  const auto& ws = model_.wheelsets();
+  const auto& bodies = model_.description().bodies;
+  for (std::size_t w = 0; w < ws.size(); ++w)
+    friction_effective_[w] = friction_scale_[w] * zones_->at(s + bodies[static_cast<std::size_t>(ws[w])].x0);
+  return friction_effective_.data();
 }
 
 void Car::rampAt(double t, double& f, double& df) const {
@@ -104,7 +120,7 @@ void Car::evaluate(double t, const double* q, const double* v, const double* z, 
       external_modal = combined_modal_.data();
     }
     model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), frameAcceleration(), rail_input_.data(), q, v, z, a, zdot, ws_, f, df,
-                    external, external_modal_.empty() ? nullptr : external_modal, friction_scale_.data());
+                    external, external_modal_.empty() ? nullptr : external_modal, frictionAt(t));
   } catch (const SolverError&) {
     throw;
   } catch (const std::exception& e) {
@@ -128,7 +144,7 @@ void Car::rhs(double t, const double* y, double* ydot) const {
     external_modal = combined_modal_.data();
   }
   model_.evaluate(alignment_, irregularity_, chainageAt(t), speedAt(t), frameAcceleration(), rail_input_.data(), y, y + n, y + 2 * n, ydot + n,
-                  ydot + 2 * n, ws_, f, df, external, external_modal_.empty() ? nullptr : external_modal, friction_scale_.data());
+                  ydot + 2 * n, ws_, f, df, external, external_modal_.empty() ? nullptr : external_modal, frictionAt(t));
 }
 
 void Car::initialize(double t0) {

@@ -24,6 +24,10 @@
 #include "hstsim/core/state_archive.hpp"
 #include "subsystems/vehicle/car_model.hpp"
 
+namespace hstsim::line {
+class FrictionZones;
+}
+
 namespace hstsim::vehicle {
 
 enum class CarIntegration { kZhai, kBdf };
@@ -101,6 +105,14 @@ class Car final : private FirstOrderSystem {
   // Factor on the contact's friction under each wheelset (a low-adhesion stretch), held over a
   // step like the rail motion; 1 by default.
   std::span<double> frictionScale() { return friction_scale_; }
+  // The line's adhesion zones (line/line_sections.hpp; null: none): the contact's friction under
+  // wheelset w is then frictionScale()[w] × the zone's scale at the wheelset's own chainage
+  // (car centre + its x0) at each evaluation's time — the product of a drive's low-adhesion input
+  // and the line's zone. Outside every zone the factor is 1 exactly (the same bits as without
+  // zones). The zones must outlive the car; they are input, not state (not in the checkpoint).
+  void setFrictionZones(const line::FrictionZones* zones);
+  // The factors the contact used at the last evaluation (frictionScale() × the zone's), per wheelset.
+  std::span<const double> contactFrictionScale() const { return zones_ ? std::span<const double>(friction_effective_) : std::span<const double>(friction_scale_); }
 
   // Rail motion under each wheel (2 per wheelset: left, right), added to the irregularity; held
   // over a step. Zero on rigid track.
@@ -187,6 +199,9 @@ class Car final : private FirstOrderSystem {
     double t0 = 0, chainage = 0, speed = 0, acceleration = 0;
   } free_;
   std::vector<double> friction_scale_;
+  const line::FrictionZones* zones_ = nullptr;
+  mutable std::vector<double> friction_effective_;  // sized with the zones: no allocation per step
+  const double* frictionAt(double t) const;
   void rampAt(double t, double& f, double& df) const;
   CarIntegratorSettings settings_;
   std::vector<RailMotion> rail_input_;

@@ -9,9 +9,12 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "multibody_fixture.hpp"
+#include "coupling/wheel_rail/creep_force.hpp"
+#include "subsystems/line/line_sections.hpp"
 #include "hstsim/io/config_tree.hpp"
 #include "hstsim/io/config_visitors.hpp"
 #include "subsystems/train/multibody_train.hpp"
@@ -303,4 +306,104 @@ TEST(MultibodyTrain, CarByCarAgreesWithTheWholeTrainAsOneSystem) {
   for (int d = 0; d < 3; ++d) EXPECT_LT(ea[0][static_cast<std::size_t>(d)], 2e-3) << "direction " << d;
   EXPECT_LT(ea[1][1], 0.5 * ea[0][1]);
   EXPECT_LT(ea[1][2], 0.5 * ea[0][2]);
+}
+
+namespace {
+// One motor car under 80 kN of traction with its anti-slip off (a wheelset that slides keeps
+// sliding: the falling friction), free motion, from 100 m at 30 m/s; `more` adds YAML lines.
+std::string slidingMotorCar(const std::string& more = "") {
+  return "formation: [motor]\nspeed: 30.0\nstart: 100.0\nlongitudinal_motion: free\n"
+         "integrator: {method: zhai, step: 2.5e-4}\n"
+         "traction:\n"
+         "  car_types: [{name: motor, kind: motor, motored_axles: 4}, {name: trailer, kind: trailer}]\n"
+         "  drive: {motor_model: torque_source, torque_time_constant: 0.01, rotor_inertia: 5.0, coupling_stiffness: 2.0e5,\n"
+         "          coupling_damping: 100.0, gear_ratio: 2.379, gear_efficiency: 0.975,\n"
+         "          anti_slip: {enabled: false, slip_speed: 0.4, cut_rate: 20.0, ramp_rate: 0.5}}\n"
+         "  tractive_effort: {pieces: [{a: 8.0e4}]}\n"
+         "  driver: {mode: notch_time, at: [0.0], notch: [1.0], jerk_limit: 2.0}\n" +
+         more;
+}
+
+std::vector<line::LineSection> frictionSections(double from, double to, double scale) {
+  std::vector<line::LineSection> s(3);
+  s[0].from = -1000.0, s[0].to = from;
+  s[1].from = from, s[1].to = to, s[1].friction_scale = scale;
+  s[2].from = to, s[2].to = 1e5;
+  return s;
+}
+
+void runTo(MultibodyTrain& train, double from, double to) {
+  for (long k = std::lround(from / 1e-3); k < std::lround(to / 1e-3); ++k) train.advance(static_cast<double>(k) * 1e-3, 1e-3);
+}
+
+bool sameState(const MultibodyTrain& a, const MultibodyTrain& b) {
+  const vehicle::Car &x = a.car(0), &y = b.car(0);
+  return x.q().size() == y.q().size() && std::memcmp(x.q().data(), y.q().data(), sizeof(double) * static_cast<std::size_t>(x.q().size())) == 0 &&
+         std::memcmp(x.v().data(), y.v().data(), sizeof(double) * static_cast<std::size_t>(x.v().size())) == 0;
+}
+}  // namespace
+
+// The line's adhesion zones reach the creep forces (issue 19): each wheelset's contact takes the
+// friction of the zone under its own chainage. (a) The same zone given by the line (sections,
+// line::FrictionZones) and by the drives' low_adhesion gives bitwise the same run (the product
+// 1 × s and s × 1 is exact: the two read the same wheelset chainage at the same instants).
+// (b) A sliding wheelset on the zone (friction × 0.25) transmits its saturated creep force,
+// scale · μ(w) · N, μ(w) Polach dry's falling friction at the slip speed w and N the normal loads
+// of its two wheels, evaluated here independently: within 3 % below it (Polach's share
+// (2/π)(k_A ε/(1 + (k_A ε)²) + atan(k_S ε)) → 1 at large creep; the lateral and spin creep of
+// the running wheelset take a little of the friction; measured and printed). (c) Outside every
+// zone (a zone the car never reaches) the run is bitwise that without zones; with prescribed
+// speed the contact's factor is the zone's at each wheelset's chainage.
+TEST(MultibodyTrain, LineFrictionZonesReachEveryWheelsetsCreepForce) {
+  const line::FrictionZones zones(frictionSections(110.0, 10000.0, 0.25));
+  ASSERT_EQ(zones.size(), 1u);
+  MultibodyTrain by_line("multibody_train", trainConfig(slidingMotorCar()), fixture().contact, fixture().straight, nullptr);
+  by_line.car(0).setFrictionZones(&zones);
+  MultibodyTrain by_drive("multibody_train", trainConfig(slidingMotorCar("  low_adhesion: [{from: 110.0, to: 10000.0, friction_scale: 0.25}]\n")),
+                          fixture().contact, fixture().straight, nullptr);
+  by_line.initialize(0.0), by_drive.initialize(0.0);
+  runTo(by_line, 0.0, 1.0), runTo(by_drive, 0.0, 1.0);
+  EXPECT_TRUE(sameState(by_line, by_drive)) << "(a) line zone and drive low_adhesion differ";
+  const wr::PolachParameters dry = wr::PolachParameters::dry();
+  double worst = 0, least = 1e9, slip_min = 1e9;
+  for (int k = 0; k < 1000; ++k) {
+    by_line.advance(1.0 + k * 1e-3, 1e-3);
+    const MultibodyDrives& d = *by_line.drives();
+    const vehicle::Car& car = by_line.car(0);
+    for (std::size_t a = 0; a < d.axleCount(); ++a) {
+      const auto& ax = d.axle(a);
+      const vehicle::WheelsetForces& f = car.workspace().contact[static_cast<std::size_t>(ax.wheelset)];
+      const double limit = 0.25 * wr::polachFriction(dry, ax.slip_speed) * (f.wheel[0].normal + f.wheel[1].normal);
+      EXPECT_EQ(car.contactFrictionScale()[static_cast<std::size_t>(ax.wheelset)], 0.25);
+      const double share = ax.creep_force / limit;
+      worst = std::max(worst, share), least = std::min(least, share), slip_min = std::min(slip_min, ax.slip_speed);
+    }
+  }
+  std::printf("(b) sliding on the zone (slip >= %.2f m/s): creep force / (0.25 mu(w) N) in [%.4f, %.4f]\n", slip_min, least, worst);
+  EXPECT_GT(slip_min, 1.0);  // sliding, far past the adhesion peak
+  EXPECT_LE(worst, 1.0 + 1e-9);
+  EXPECT_GE(least, 0.97);
+  // (c) A zone the car never reaches: bitwise the run without zones, free motion and prescribed speed.
+  const line::FrictionZones far(frictionSections(5000.0, 6000.0, 0.25));
+  for (const std::string& cfg : {slidingMotorCar(), std::string("formation: [motor]\nspeed: 30.0\nstart: 100.0\nintegrator: {method: zhai, step: 2.5e-4}\n")}) {
+    MultibodyTrain with("multibody_train", trainConfig(cfg), fixture().contact, fixture().straight, nullptr);
+    MultibodyTrain without("multibody_train", trainConfig(cfg), fixture().contact, fixture().straight, nullptr);
+    with.car(0).setFrictionZones(&far);
+    with.initialize(0.0), without.initialize(0.0);
+    runTo(with, 0.0, 0.5), runTo(without, 0.0, 0.5);
+    EXPECT_TRUE(sameState(with, without)) << "(c) a zone out of reach changed the run";
+  }
+  // Prescribed speed over a zone boundary: each wheelset reads its own chainage.
+  const line::FrictionZones near(frictionSections(105.0, 10000.0, 0.5));
+  MultibodyTrain pres("multibody_train", trainConfig("formation: [motor]\nspeed: 30.0\nstart: 100.0\nintegrator: {method: zhai, step: 2.5e-4}\n"),
+                      fixture().contact, fixture().straight, nullptr);
+  pres.car(0).setFrictionZones(&near);
+  pres.initialize(0.0);
+  runTo(pres, 0.0, 0.2);
+  const vehicle::Car& c = pres.car(0);
+  const double s = c.chainageAt(c.time());
+  for (std::size_t w = 0; w < c.model().wheelsets().size(); ++w) {
+    const double x = s + c.model().description().bodies[static_cast<std::size_t>(c.model().wheelsets()[w])].x0;
+    EXPECT_EQ(c.contactFrictionScale()[w], x >= 105.0 ? 0.5 : 1.0) << "wheelset " << w << " at " << x << " m";
+  }
 }
