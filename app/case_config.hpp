@@ -311,7 +311,7 @@ struct CaseConfig {
     v.optionalSection("train", train, {"", "Train of moving axle loads on the bridge deck, or on the rails when there is a track"});
     v.optionalSection("earthquake", earthquake, {"", "Earthquake ground motion at the viaduct's supports; needs bridge"});
     v.optionalSection("track", track, {"", "Ballastless track window: rails on fasteners on FE slabs on CA mortar, on the bridge deck or an embankment; loaded by train or sprung_masses"});
-    v.optionalSection("sprung_masses", sprung_masses, {"", "Train of moving sprung masses (wheelset on Hertz springs, sprung mass on the primary suspension) on the track's rails; needs track"});
+    v.optionalSection("sprung_masses", sprung_masses, {"", "Train of moving sprung masses (wheelset on Hertz springs, sprung mass on the primary suspension) on the track's rails, or without a track directly on the bridge's deck (vehicle-bridge interaction); needs track or bridge"});
     v.optionalSection("catenary", catenary, {"", "Overhead contact line (3D FE catenary); needs pantographs"});
     v.optionalSection("masts", masts,
                       {"", "Catenary masts at every support: cantilevers with their first bending modes, standing on the viaduct deck or the ground; needs catenary"});
@@ -332,14 +332,25 @@ struct CaseConfig {
     v.section("couplings", couplings, {"", "Coupling exchange settings"});
     v.section("current_collection", current_collection, {"", "Evaluation of the contact forces (EN 50317 / EN 50367 statistics in hstsim report)"});
     v.section("running_evaluation", running_evaluation, {"", "Running-safety and ride indices of the vehicle's cars (hstsim report, list cars)"});
-    v.check(track.has_value() || bridge.has_value() == train.has_value(), "bridge", "bridge and train come together (the train's axle loads run on the bridge)");
+    v.check(track.has_value() || bridge.has_value() == (train.has_value() || sprung_masses.has_value()), "bridge",
+            "bridge and train (or sprung_masses) come together (the train's axle loads or the masses run on the bridge)");
+    v.check(track.has_value() || !(train && sprung_masses), "sprung_masses", "on a bare deck give either train (axle loads) or sprung_masses, not both");
     v.check(!earthquake || bridge.has_value(), "earthquake", "the earthquake excites the viaduct: needs bridge");
     v.check(!fsi || (vehicle.has_value() && !track.has_value()), "fsi", "the fluid-structure coupling drives the vehicle's cars on rigid track: needs vehicle and no track");
     v.check(!(fsi && aerodynamics), "fsi",
             "fsi and aerodynamics both load the cars' carbodies (the fluid side's loads, the quasi-steady loads): give one of them");
     v.check(!fsi || std::none_of(pantographs.begin(), pantographs.end(), [](const auto& p) { return p.car >= 0; }), "fsi",
             "the fluid-structure coupling and pantographs on the cars both write the cars' attached loads: not together yet");
-    v.check(!sprung_masses || track.has_value(), "sprung_masses", "the sprung masses run on the track's rails: needs track");
+    v.check(!sprung_masses || track.has_value() || bridge.has_value(), "sprung_masses", "the sprung masses run on the track's rails or on the bridge's deck: needs track or bridge");
+    if (sprung_masses && bridge && !track) {
+      // On the bare deck (coupling/moving_load/sprung_masses_on_deck): the exchange is every macro step.
+      v.check(!earthquake, "earthquake", "sprung_masses on the bare deck under an earthquake are not available: put them on a track (track section)");
+      v.check(!bridge->wind, "bridge.wind", "sprung_masses on the bare deck with deck wind are not available: put them on a track (track section)");
+      const double n = std::round(simulation.macro_step / sprung_masses->integrator.max_step);
+      v.check(sprung_masses->integrator.method != IntegrationMethod::kSdirk ||
+                  (n >= 1 && std::abs(n * sprung_masses->integrator.max_step - simulation.macro_step) <= 1e-9 * simulation.macro_step),
+              "sprung_masses", "with sprung_masses.integrator.method sdirk, simulation.macro_step must be a multiple of its max_step");
+    }
     if (bridge && bridge->wind) {
       // The deck's wind loads (coupling/aero_deck) sample the case's one wind field at the deck's
       // height over the whole deck and the whole run.
@@ -456,7 +467,7 @@ struct CaseConfig {
               "couplings.train_supply.track must name a track of power_supply.line.tracks (it has " + std::to_string(power_supply->line.tracks.size()) + ")");
     v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||
                 multibody_train.has_value() || power_supply.has_value(), "case",
-            "nothing to simulate: give bridge + train, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail, longitudinal_train and/or power_supply");
+            "nothing to simulate: give bridge + train or sprung_masses, track + train or sprung_masses, catenary + pantographs, line + vehicle + wheel_rail, line + multibody_train + wheel_rail, longitudinal_train and/or power_supply");
     v.check(!(vehicle && multibody_train), "multibody_train", "give either vehicle (one car) or multibody_train, not both");
     v.check((vehicle.has_value() || multibody_train.has_value()) == wheel_rail.has_value() && (!(vehicle || multibody_train) || line.has_value()), "vehicle",
             "vehicle (or multibody_train), wheel_rail and line come together (the cars run on the line through their wheel-rail contact)");

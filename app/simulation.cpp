@@ -143,6 +143,15 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     // The track's girders in the case's wind (coupling/aero_deck): a load of the structure's residual.
     if (config_.bridge && config_.bridge->wind)
       track_deck_wind_ = coupling::makeTrackDeckWind(*track_, *config_.bridge->wind, *wind_, in.train, config_.simulation.start_time);
+  } else if (config_.bridge && config_.sprung_masses) {
+    // Sprung masses on the bare deck (the vehicle–bridge interaction setting, coupling/moving_load):
+    // masses first, then the deck, both after their exchange.
+    bridge_ = std::make_unique<bridge::Viaduct>("bridge", *config_.bridge);
+    deck_masses_ = std::make_unique<moving_loads::MovingSprungMasses>("sprung_masses", *config_.sprung_masses);
+    deck_masses_contact_ = std::make_unique<coupling::SprungMassesOnDeck>("sprung_masses_on_deck", 1, *deck_masses_, *bridge_);
+    scheduler_.add(*deck_masses_);
+    scheduler_.add(*bridge_);
+    scheduler_.add(*deck_masses_contact_);
   } else if (config_.bridge) {
     train_ = std::make_unique<moving_loads::MovingLoadTrain>("train", *config_.train);
     bridge_ = std::make_unique<bridge::Viaduct>("bridge", *config_.bridge);

@@ -14,6 +14,7 @@
 #include "coupling/fsi/cars_interface.hpp"
 #include "coupling/fsi/fsi_coupling.hpp"
 #include "coupling/moving_load/axle_loads_on_deck.hpp"
+#include "coupling/moving_load/sprung_masses_on_deck.hpp"
 #include "coupling/pantograph_car/pantograph_on_car.hpp"
 #include "coupling/pantograph_catenary/catenary_line.hpp"
 #include "coupling/pantograph_catenary/pantograph_contact.hpp"
@@ -25,6 +26,7 @@
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/line/line_statistics.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
+#include "subsystems/moving_loads/moving_sprung_masses.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
 #include "subsystems/power_supply/power_supply_component.hpp"
 #include "subsystems/train/longitudinal_train_component.hpp"
@@ -103,6 +105,8 @@ class Simulation {
   std::unique_ptr<moving_loads::MovingLoadTrain> train_;
   std::unique_ptr<bridge::Viaduct> bridge_;
   std::unique_ptr<coupling::AxleLoadsOnDeck> axle_loads_;
+  std::unique_ptr<moving_loads::MovingSprungMasses> deck_masses_;      // sprung_masses on the bare deck (no track)
+  std::unique_ptr<coupling::SprungMassesOnDeck> deck_masses_contact_;
   // The track window (rails, slabs + foundation) and its loads.
   std::unique_ptr<coupling::TrackAssembly> track_;
   std::vector<std::unique_ptr<pantograph::Pantograph>> pantographs_;

@@ -176,7 +176,11 @@ void MovingSprungMasses::declareOutputs(OutputRecorder& out) {
   series_extrema_ = out.declare({p + "contact_force_extrema", "N", "Smallest and largest contact force over all wheels", {"min", "max"}});
   series_rail_ = out.declare({p + "rail_under_wheel_extrema", "m", "Smallest and largest vertical rail displacement under the wheels (absolute, up positive)", {"min", "max"}});
   series_position_ = out.declare({p + "leading_axle_position", "m", "Chainage of the leading axle", {"x"}});
+  std::vector<std::string> axles;
+  for (std::size_t i = 0; i < axleCount(); ++i) axles.push_back("axle_" + std::to_string(i + 1));
+  series_acceleration_ = out.declare({p + "sprung_acceleration", "m/s^2", "Vertical acceleration of each axle's sprung mass (up positive; 0 in static equilibrium)", axles});
   row_.assign(2 * axleCount(), 0.0);
+  acc_row_.assign(axleCount(), 0.0);
 }
 
 void MovingSprungMasses::recordOutputs(OutputRecorder& out) {
@@ -202,6 +206,17 @@ void MovingSprungMasses::recordOutputs(OutputRecorder& out) {
   out.record(series_rail_, std::span<const double>(rex, 2));
   const double x = axlePosition(0, time());
   out.record(series_position_, std::span<const double>(&x, 1));
+  for (std::size_t i = 0; i < axleCount(); ++i) acc_row_[i] = sprungAcceleration(i);
+  out.record(series_acceleration_, acc_row_);
+}
+
+double MovingSprungMasses::sprungAcceleration(std::size_t axle) const {
+  const SprungMassAxle& a = model_.config().axle;
+  const Index w = model_.wheelDof(axle), s = model_.sprungDof(axle);
+  const auto q = displacement();
+  const auto v = velocity();
+  const double suspension = a.suspension_stiffness * (q(w) - q(s)) + a.suspension_damping * (v(w) - v(s));
+  return suspension / a.sprung_mass - model_.config().gravity;
 }
 
 void MovingSprungMasses::saveState(StateArchive& archive) const {

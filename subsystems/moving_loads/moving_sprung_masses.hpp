@@ -166,6 +166,9 @@ class MovingSprungMasses final : public Component {
   // Contact force on wheel (axle, rail), up positive, from the current state and the rail motion
   // extrapolated to the current time.
   double contactForce(std::size_t axle, int rail) const;
+  // Vertical acceleration of axle i's sprung mass (up positive) from its equation of motion at the
+  // current state: the suspension's force over the mass, less gravity (0 in static equilibrium).
+  double sprungAcceleration(std::size_t axle) const;
   void setRailInput(double t_ex, std::span<const WheelRailInput> per_wheel) { model_.setRailInput(t_ex, per_wheel); }
   // Vertical ground motion under an earthquake (the track starts following the ground): the
   // masses then start in static equilibrium on the moving ground, displaced and moving with it.
@@ -182,7 +185,8 @@ class MovingSprungMasses final : public Component {
   void advance(double t, double h) override;
   // Series (name/...): contact_force (per wheel, axle_<i>_left/right, N, up on the wheel),
   // contact_force_extrema (min, max over all wheels), rail_under_wheel_extrema (min, max of
-  // the rail's vertical displacement under the wheels), leading_axle_position.
+  // the rail's vertical displacement under the wheels), leading_axle_position,
+  // sprung_acceleration (per axle, the sprung mass's vertical acceleration).
   void declareOutputs(OutputRecorder& out) override;
   void recordOutputs(OutputRecorder& out) override;
   void saveState(StateArchive& archive) const override;
@@ -197,7 +201,8 @@ class MovingSprungMasses final : public Component {
   std::unique_ptr<StructuralIntegrator> integrator_;
   double t0_ = 0;
   std::optional<ground_motion::GroundMotion> ground_;
-  int series_force_ = -1, series_extrema_ = -1, series_position_ = -1, series_rail_ = -1;
+  int series_force_ = -1, series_extrema_ = -1, series_position_ = -1, series_rail_ = -1, series_acceleration_ = -1;
+  std::vector<double> acc_row_;
   std::vector<double> row_;
 };
 

@@ -9,3 +9,9 @@ hstsim_add_gtest(test_quickstart_integrators
   LIBS hstsim_app
   LABELS validation)
 target_include_directories(test_quickstart_integrators PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+hstsim_add_gtest(test_yang_yau
+  SOURCES test_yang_yau.cpp
+  LIBS hstsim_app
+  LABELS validation)
+target_include_directories(test_yang_yau PRIVATE ${PROJECT_SOURCE_DIR}/tests)
