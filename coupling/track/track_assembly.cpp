@@ -137,6 +137,7 @@ void TrackAssembly::preload(double t) {
   const Vector zero = Vector::Zero(rails->model().dofCount());
   rails->resetState(t, static_state_.rail_q, zero);
   structure->resetState(t, static_state_.structure_q, static_state_.structure_v);
+  rail_seats->resetHistory();  // the secant exchange's previous states were the undeflected track's
   if (cars_component) {
     lowerCarsOntoRails(t);
     return;

@@ -8,8 +8,8 @@ namespace hstsim::coupling {
 RailsOnTrackStructure::RailsOnTrackStructure(std::string name, int interval, track::Rail& rails, track::TrackStructure& structure,
                                              track::RailSeatExchange mode, double step)
     : Coupling(std::move(name), interval), rails_(rails), structure_(structure), mode_(mode), step_(step) {
-  if (mode_ == track::RailSeatExchange::kMidpoint && !(step_ > 0))
-    throw std::invalid_argument("RailsOnTrackStructure: the midpoint exchange needs the substructure step");
+  if (mode_ != track::RailSeatExchange::kHeld && !(step_ > 0))
+    throw std::invalid_argument("RailsOnTrackStructure: the midpoint and secant exchanges need the substructure step");
   const track::RailModal& r = rails_.model();
   const track::TrackStructureModel& s = structure_.model();
   if (r.supportCount() != s.supportCount())
@@ -30,6 +30,10 @@ void RailsOnTrackStructure::exchange(double t) {
     transfer(t, rails_.displacement(), rails_.velocity(), structure_.displacement(), structure_.velocity());
     return;
   }
+  if (mode_ == track::RailSeatExchange::kSecant) {
+    exchangeSecant(t);
+    return;
+  }
   // Midpoint: what both sides hold over the step is the other's state predicted to the step's
   // middle, so the one-step lag of the held exchange (first order: it damps the girders' slow
   // modes by about k_fasteners × step) becomes second order. Resized only when the structure's
@@ -40,6 +44,64 @@ void RailsOnTrackStructure::exchange(double t) {
   q_mid_ = structure_.displacement() + h * structure_.velocity();
   rail_q_mid_ = rails_.displacement() + h * rails_.velocity();
   transfer(t + h, rail_q_mid_, rails_.velocity(), q_mid_, structure_.velocity());
+}
+
+// Secant: the rate over the step from the last two exchanged displacements,
+// q_n + (q_n − q_{n−1})/2, instead of midpoint's q_n + H/2·v_n. Second order like midpoint, but
+// the prediction is bounded by the states themselves: a seat mode the step does not resolve
+// (ω·H > 4.5 on the ×1000 track) carries ω·H/2 times its displacement in its velocity, which
+// midpoint feeds back through the pads; the secant does not (stable to ω_max·H ≈ 8.5,
+// scripts/rail_seat_exchange_stability.py). The velocities are handed over as they are (as with
+// midpoint: the pads' dampers and the seats' rates). Without a valid previous exchange — the first
+// one, after the static preload, after a window shift or a span-window rebuild (another basis) —
+// q_{n−1} = q_n − H·v_n: one midpoint prediction.
+void RailsOnTrackStructure::exchangeSecant(double t) {
+  const double h = 0.5 * step_;
+  const auto rq = rails_.displacement();
+  const auto sq = structure_.displacement();
+  const double rail_start = rails_.model().windowStart(), structure_start = structure_.windowStart();
+  const bool valid = history_ && rail_q_prev_.size() == rq.size() && q_prev_.size() == sq.size() &&
+                     std::abs(t - step_ - t_prev_) <= 1e-3 * step_ && rail_start == rail_start_prev_ && structure_start == structure_start_prev_;
+  if (q_mid_.size() != sq.size()) q_mid_.resize(sq.size());
+  if (rail_q_mid_.size() != rq.size()) rail_q_mid_.resize(rq.size());
+  if (valid) {
+    q_mid_ = 1.5 * sq - 0.5 * q_prev_;
+    rail_q_mid_ = 1.5 * rq - 0.5 * rail_q_prev_;
+  } else {
+    q_mid_ = sq + h * structure_.velocity();
+    rail_q_mid_ = rq + h * rails_.velocity();
+  }
+  transfer(t + h, rail_q_mid_, rails_.velocity(), q_mid_, structure_.velocity());
+  if (q_prev_.size() != sq.size()) q_prev_.resize(sq.size());
+  if (rail_q_prev_.size() != rq.size()) rail_q_prev_.resize(rq.size());
+  q_prev_ = sq;
+  rail_q_prev_ = rq;
+  t_prev_ = t;
+  rail_start_prev_ = rail_start;
+  structure_start_prev_ = structure_start;
+  history_ = true;
+}
+
+void RailsOnTrackStructure::saveState(StateArchive& archive) const {
+  if (mode_ != track::RailSeatExchange::kSecant) return;
+  const std::string p = "couplings/" + name() + "/";
+  archive.putInt(p + "history", history_ ? 1 : 0);
+  const double times[3] = {t_prev_, rail_start_prev_, structure_start_prev_};
+  archive.putReals(p + "t_prev_window_starts", std::span<const double>(times, 3));
+  archive.putReals(p + "rail_q_prev", std::span<const double>(rail_q_prev_.data(), static_cast<std::size_t>(rail_q_prev_.size())));
+  archive.putReals(p + "structure_q_prev", std::span<const double>(q_prev_.data(), static_cast<std::size_t>(q_prev_.size())));
+}
+
+void RailsOnTrackStructure::loadState(const StateArchive& archive) {
+  if (mode_ != track::RailSeatExchange::kSecant) return;
+  const std::string p = "couplings/" + name() + "/";
+  history_ = archive.integer(p + "history") != 0;
+  const std::vector<double>& times = archive.reals(p + "t_prev_window_starts", 3);
+  t_prev_ = times[0], rail_start_prev_ = times[1], structure_start_prev_ = times[2];
+  const std::vector<double>& r = archive.reals(p + "rail_q_prev");
+  const std::vector<double>& q = archive.reals(p + "structure_q_prev");
+  rail_q_prev_ = Eigen::Map<const Vector>(r.data(), static_cast<Index>(r.size()));
+  q_prev_ = Eigen::Map<const Vector>(q.data(), static_cast<Index>(q.size()));
 }
 
 void RailsOnTrackStructure::transfer(double t, VectorCRef rail_q, VectorCRef rail_v, VectorCRef q, VectorCRef v) {

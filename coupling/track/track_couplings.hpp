@@ -23,7 +23,8 @@ class RailsOnTrackStructure final : public Coupling {
  public:
   // The rails' supports must be the structure's seats (TrackConfig::railConfig does that).
   // step: the substructure step (interval × macro step) over which the exchanged values act;
-  // with `midpoint` both sides' states are predicted to its middle (q + step/2 · v).
+  // with `midpoint` both sides' states are predicted to its middle (q + step/2 · v), with `secant`
+  // from the last two exchanged displacements (q + (q − q_prev)/2).
   RailsOnTrackStructure(std::string name, int interval, track::Rail& rails, track::TrackStructure& structure,
                         track::RailSeatExchange mode = track::RailSeatExchange::kHeld, double step = 0.0);
 
@@ -35,15 +36,28 @@ class RailsOnTrackStructure final : public Coupling {
   void transfer(double t, VectorCRef rail_q, VectorCRef rail_v, VectorCRef q, VectorCRef v);
   std::vector<const Component*> targets() const override { return {&rails_, &structure_}; }
   std::vector<const Component*> sources() const override { return {&rails_, &structure_}; }
+  // secant: the previous exchange's displacements are state (a restart continues with them).
+  void saveState(StateArchive& archive) const override;
+  void loadState(const StateArchive& archive) override;
+  // secant: forget the previous exchange (the static preload restarted both sides from another
+  // state); the next exchange takes q − step·v in its place, i.e. predicts once as midpoint does.
+  void resetHistory() { history_ = false; }
 
  private:
+  void exchangeSecant(double t);
+
   track::Rail& rails_;
   track::TrackStructure& structure_;
   std::vector<track::SupportBaseMotion> base_;
   std::vector<track::FastenerForce> forces_;
   track::RailSeatExchange mode_;
   double step_;
-  Vector rail_q_mid_, q_mid_;  // the predicted states (midpoint), sized once (again after a span-window shift)
+  Vector rail_q_mid_, q_mid_;  // the predicted states (midpoint, secant), sized once (again after a span-window shift)
+  // secant: the displacements of the previous exchange, its time and both windows' starts then
+  // (a window shift or a span-window rebuild changes the bases: the history is not used across it).
+  Vector rail_q_prev_, q_prev_;
+  double t_prev_ = 0, rail_start_prev_ = 0, structure_start_prev_ = 0;
+  bool history_ = false;
 };
 
 // The sliding window (track_bridge.md §5): at its exchanges (segment boundaries) shifts the

@@ -21,7 +21,7 @@ namespace hstsim::track {
 enum class Foundation { kViaduct, kEmbankment, kTransition };
 // How the rails and the slabs + foundation exchange over a substructure step
 // (coupling/track/README.md, "The rails–structure exchange and the girders' damping").
-enum class RailSeatExchange { kHeld, kMidpoint };
+enum class RailSeatExchange { kHeld, kMidpoint, kSecant };
 
 // The rails' own keys (the window's extent and supports come from the slabs).
 struct TrackRailSettings {
@@ -218,8 +218,9 @@ struct TrackConfig {
              {"-", "What the mortar rests on: the viaduct's deck (needs bridge), an embankment (base plate on subgrade), or transition: the slabs before the deck's start (the abutment at bridge.start) on the embankment, those on the deck on the girders (needs bridge)"});
     v.optional("deck_surface_height", deck_surface_height, {"m", "Deck surface (mortar base) above the girder centroid"}, s::nonNegative());
     v.optional("substructure_interval", substructure_interval, {"-", "Slabs + deck advance and exchange with the rails every this many macro steps"}, s::between(1, 10000));
-    v.choice("rail_seat_exchange", rail_seat_exchange, {{"held", RailSeatExchange::kHeld}, {"midpoint", RailSeatExchange::kMidpoint}},
-             {"-", "held: the seats' motion and the fastener forces of the exchange instant, held over the substructure step (a one-step lag that damps the girders' slow modes by about k_fasteners x step, coupling/track/README.md); midpoint: both predicted to the step's middle from their rates (second order in the step)"});
+    v.choice("rail_seat_exchange", rail_seat_exchange,
+             {{"held", RailSeatExchange::kHeld}, {"midpoint", RailSeatExchange::kMidpoint}, {"secant", RailSeatExchange::kSecant}},
+             {"-", "held: the seats' motion and the fastener forces of the exchange instant, held over the substructure step (a one-step lag that damps the girders' slow modes by about k_fasteners x step, coupling/track/README.md); midpoint: both predicted to the step's middle from their rates (second order in the step; unstable once the seats' modes are unresolved, omega*H > 4.5); secant: both predicted to the step's middle from the last two exchanged displacements, u + (u - u_prev)/2 (second order, stable to omega*H = 8.5)"});
     v.optional("static_preload", static_preload, {"-", "Start from the coupled static state of rails, slabs and foundation under the wheels' static loads (true) or from an undeflected track (false)"});
     v.section("rail", rail, {"", "Rails (modal Timoshenko beams) and fasteners"});
     v.section("slab", slab, {"", "One track slab (all slabs alike) on its CA mortar"});

@@ -231,6 +231,37 @@ TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
   EXPECT_LT(diff, 0.02 * rigid.wheel_max);
 }
 
+// The same rigid-track limit with the secant rails–structure exchange (coupling/track/README.md):
+// on the ×1000 track the seats' modes are unresolved at 0.1 ms (pad-on-seat mode ω·H ≈ 4.6), where
+// the midpoint predictor grows by 1.025 per step (diverged at 6.8 ms) and the secant contracts
+// (0.78 per step, scripts/rail_seat_exchange_stability.py). It must run through and meet the
+// issue's rigid-limit bounds (2 % of the peaks, as above).
+TEST(TrainTrack, VeryStiffTrackWithTheSecantExchangeReproducesTheRigidTrack) {
+  const std::vector<std::string> stiff = {
+      "track.rail.section.youngs_modulus=2.059e14",          "track.rail.section.shear_modulus=7.9e13",
+      "track.rail.fasteners.vertical_stiffness=6.0e10",      "track.rail.fasteners.lateral_stiffness=1.5e10",
+      "track.slab.mortar.vertical_stiffness=9.0e11",         "track.slab.mortar.horizontal_stiffness=1.0e11",
+      "track.slab.youngs_modulus=3.9e13",                    "track.embankment.base_youngs_modulus=3.0e13",
+      "track.embankment.subgrade_stiffness=6.0e10",          "track.embankment.subgrade_horizontal_stiffness=2.6e9",
+      "track.rail.modes.max_frequency_vertical=63246",       "track.rail.modes.max_frequency_lateral=31623",
+      "track.rail.modes.max_frequency_torsion=31623",
+      "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4",
+      "track.rail_seat_exchange=secant"};
+  const Peaks flex = run(stiff);
+  const Peaks rigid = run({}, false);
+  std::printf("[figure] rigid limit, secant exchange: wheel dyn %.1f / %.1f N, lateral %.1f / %.1f N, carbody %.4f / %.4f m/s^2, slab %.3e m\n",
+              flex.wheel_dynamic, rigid.wheel_dynamic, flex.lateral, rigid.lateral, flex.carbody_acc, rigid.carbody_acc, flex.slab);
+  EXPECT_NEAR(flex.wheel_max, rigid.wheel_max, 0.02 * rigid.wheel_max);
+  EXPECT_NEAR(flex.wheel_dynamic, rigid.wheel_dynamic, 0.02 * rigid.wheel_max);
+  EXPECT_NEAR(flex.carbody_acc, rigid.carbody_acc, 0.02 * rigid.carbody_acc);
+  ASSERT_EQ(flex.wheel_series.size(), rigid.wheel_series.size());
+  double diff = 0;
+  for (std::size_t i = 0; i < flex.wheel_series.size(); ++i) diff = std::max(diff, std::abs(flex.wheel_series[i] - rigid.wheel_series[i]));
+  EXPECT_LT(diff, 0.02 * rigid.wheel_max);
+  // The track deflects ≈ 1 µm under the wheels at ×1000: a bounded exchange keeps the structure there.
+  EXPECT_LT(flex.slab, 1e-4);
+}
+
 // Exchange convergence: the exchange interval and every step halved (macro step = the cars'
 // Zhai step = the rails' step 50 µs, slabs 0.25 ms) change the peak wheel forces and the rail
 // and slab responses by less than 1 % (the bound).

@@ -153,6 +153,48 @@ TEST(TrainTrackCli, ADivergedRunFailsNamingTheSeriesInsteadOfWritingNaN) {
   for (Eigen::Index k = 0; k + 1 < md.rows(); ++k) EXPECT_TRUE(std::abs(md(k, 0)) <= 1e15) << "row " << k;
 }
 
+namespace {
+// cases/girder_free_vibration.yaml with the given rails–structure exchange and every step h: the
+// girder's midspan displacement with the track's own modes (rails on pads ≈ 200 Hz and up)
+// averaged out over 5 ms (0 in the first and last 2.4 ms), and the output times.
+std::pair<Eigen::MatrixXd, std::vector<double>> girderMidspan(const std::string& mode, double h, const std::string& extra = "") {
+  const fs::path out = scratch("girder_" + mode + std::to_string(h) + std::to_string(std::hash<std::string>{}(extra)));
+  const std::string step = std::to_string(h);
+  const auto r = runHstsim("run cases/girder_free_vibration.yaml --set track.rail_seat_exchange=" + mode + " --set simulation.macro_step=" + step +
+                           " --set track.integrator.max_step=" + step + " --set track.rail.integrator.max_step=" + step + " " + extra + " -q -o '" +
+                           out.string() + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  const hstsim::io::ResultsReader res(out / "results.h5");
+  const Eigen::MatrixXd t = res.read("time"), w = res.read("track_structure/midspan_displacement");
+  const Eigen::Index n = w.rows(), half = 12;
+  std::vector<double> s(static_cast<std::size_t>(n), 0.0);
+  for (Eigen::Index k = half; k + half < n; ++k) s[static_cast<std::size_t>(k)] = w.col(0).segment(k - half, 2 * half + 1).mean();
+  return {t, s};
+}
+
+// The first mode's damping ratio of the girder in that run (the tests below).
+double girderDamping(const std::string& mode, double h) {
+  const auto [t, s] = girderMidspan(mode, h);
+  // The girder mode's extrema after the first 10 ms.
+  const Eigen::Index n = t.rows(), half = 12;
+  std::vector<double> ext;
+  for (Eigen::Index k = half + 1; k + half + 1 < n; ++k) {
+    const double a = s[static_cast<std::size_t>(k - 1)], b = s[static_cast<std::size_t>(k)], c = s[static_cast<std::size_t>(k + 1)];
+    if (t(k, 0) > 0.01 && ((b > a && b >= c) || (b < a && b <= c))) ext.push_back(b);
+  }
+  EXPECT_GE(ext.size(), 7u);
+  // Half-swings about the static deflection, and ζ = ln(A_i / A_{i+2}) / 2π averaged.
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 0; i + 3 < ext.size(); ++i) {
+    const double a0 = std::abs(ext[i + 1] - ext[i]), a2 = std::abs(ext[i + 3] - ext[i + 2]);
+    sum += std::log(a0 / a2) / (2.0 * M_PI);
+    ++count;
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+}  // namespace
+
 // The rails–structure exchange's damping of the girders' modes (coupling/track/README.md): the
 // first mode of a 32 m girder under the track rings after an axle is set down at midspan, with
 // no bridge damping (cases/girder_free_vibration.yaml). The held exchange lags one substructure
@@ -166,36 +208,12 @@ TEST(TrainTrackCli, ADivergedRunFailsNamingTheSeriesInsteadOfWritingNaN) {
 //    mass-proportional Rayleigh term on their rigid motion with the girder, α·m_slab/(2·m·ω)
 //    with α = 2ζ_s ω1ω2/(ω1+ω2) of the slabs' 2 % at 20 and 500 Hz (0.23 %; the pads' and
 //    mortar's dampers add an uncomputed rest).
+// The secant exchange (the rate from the last two exchanged displacements) is second order too and
+// must not damp the girder as held does: the same bounds as midpoint (step change < 0.05 %, held's
+// excess > 0.25 %, at least the slabs' share), and within 0.05 % of midpoint's ζ at 0.05 ms (two
+// second-order schemes converging to the same ζ).
 TEST(TrainTrackCli, TheMidpointExchangeRemovesTheHeldExchangesDampingOfTheGirder) {
-  auto zeta = [&](const std::string& mode, double h) {
-    const fs::path out = scratch("girder_" + mode + std::to_string(h));
-    const std::string step = std::to_string(h);
-    const auto r = runHstsim("run cases/girder_free_vibration.yaml --set track.rail_seat_exchange=" + mode + " --set simulation.macro_step=" + step +
-                             " --set track.integrator.max_step=" + step + " --set track.rail.integrator.max_step=" + step + " -q -o '" +
-                             out.string() + "'");
-    EXPECT_EQ(r.code, 0) << r.err;
-    const hstsim::io::ResultsReader res(out / "results.h5");
-    const Eigen::MatrixXd t = res.read("time"), w = res.read("track_structure/midspan_displacement");
-    // The girder's mode, with the track's own modes (rails on pads ≈ 200 Hz and up) averaged out
-    // over 5 ms, and its extrema after the first 10 ms.
-    const Eigen::Index n = w.rows(), half = 12;
-    std::vector<double> s(static_cast<std::size_t>(n), 0.0), ext;
-    for (Eigen::Index k = half; k + half < n; ++k) s[static_cast<std::size_t>(k)] = w.col(0).segment(k - half, 2 * half + 1).mean();
-    for (Eigen::Index k = half + 1; k + half + 1 < n; ++k) {
-      const double a = s[static_cast<std::size_t>(k - 1)], b = s[static_cast<std::size_t>(k)], c = s[static_cast<std::size_t>(k + 1)];
-      if (t(k, 0) > 0.01 && ((b > a && b >= c) || (b < a && b <= c))) ext.push_back(b);
-    }
-    EXPECT_GE(ext.size(), 7u);
-    // Half-swings about the static deflection, and ζ = ln(A_i / A_{i+2}) / 2π averaged.
-    double sum = 0;
-    int count = 0;
-    for (std::size_t i = 0; i + 3 < ext.size(); ++i) {
-      const double a0 = std::abs(ext[i + 1] - ext[i]), a2 = std::abs(ext[i + 3] - ext[i + 2]);
-      sum += std::log(a0 / a2) / (2.0 * M_PI);
-      ++count;
-    }
-    return count > 0 ? sum / count : 0.0;
-  };
+  const auto zeta = girderDamping;
   const double pi = M_PI, w1 = 2 * pi * 20.0, w2 = 2 * pi * 500.0, alpha = 2 * 0.02 * w1 * w2 / (w1 + w2);
   const double m_slab = 2500.0 * 2.55 * 0.2 * 4 * 6.45 / 32.0, m = 2.8324e4 + m_slab + 2 * 60.64;
   const double f1 = 1.0 / (2 * pi) * std::pow(pi / 32.0, 2) * std::sqrt(3.45e10 * 12.744 / m);
@@ -207,4 +225,58 @@ TEST(TrainTrackCli, TheMidpointExchangeRemovesTheHeldExchangesDampingOfTheGirder
   EXPECT_LT(std::abs(mid - mid2), 0.0005);
   EXPECT_GT(held - mid, 0.0025);
   EXPECT_GE(mid2, slabs);
+  const double sec = zeta("secant", 1e-4), sec2 = zeta("secant", 5e-5);
+  std::printf("[figure] girder first mode: damping ratio secant %.4f / %.4f %% at 0.1 / 0.05 ms\n", 100 * sec, 100 * sec2);
+  EXPECT_LT(std::abs(sec - sec2), 0.0005);
+  EXPECT_GT(held - sec, 0.0025);
+  EXPECT_GE(sec2, slabs);
+  EXPECT_LT(std::abs(sec2 - mid2), 0.0005);
+}
+
+// The order of the exchange in its interval: the same girder with the rails, the slabs + girder and
+// the macro step at 0.1 ms throughout, exchanging every n = 1, 2, 5, 10 steps (only the exchange's
+// interval H_s = n·0.1 ms changes; the structure's own step stays). The error against n = 1 of a
+// scheme of order p grows as C·(n^p − 1), so e(10)/e(5) = (10^p − 1)/(5^p − 1): 2.25 for p = 1,
+// 4.13 for p = 2. The error: the largest difference of the girder's (5 ms averaged) midspan
+// history over 0.3 s. Bounds halfway between, in the exponent: held below p = 1.5 (3.06), secant
+// above it.
+TEST(TrainTrackCli, TheSecantExchangeIsSecondOrderInTheExchangeInterval) {
+  auto errors = [&](const std::string& mode) {
+    std::vector<std::vector<double>> runs;
+    for (int n : {1, 2, 5, 10})
+      runs.push_back(girderMidspan(mode, 1e-4, "--set simulation.duration=0.3 --set track.substructure_interval=" + std::to_string(n)).second);
+    std::vector<double> e;
+    for (std::size_t i = 1; i < runs.size(); ++i) {
+      double d = 0;
+      EXPECT_EQ(runs[i].size(), runs[0].size());
+      for (std::size_t k = 0; k < std::min(runs[i].size(), runs[0].size()); ++k) d = std::max(d, std::abs(runs[i][k] - runs[0][k]));
+      e.push_back(d);
+    }
+    return e;
+  };
+  const std::vector<double> held = errors("held"), secant = errors("secant");
+  const double bound = (std::pow(10.0, 1.5) - 1) / (std::pow(5.0, 1.5) - 1);
+  std::printf("[figure] exchange interval 0.2 / 0.5 / 1 ms against 0.1 ms, girder midspan: held %.3e / %.3e / %.3e m (e10/e5 %.2f), "
+              "secant %.3e / %.3e / %.3e m (e10/e5 %.2f)\n", held[0], held[1], held[2], held[2] / held[1], secant[0], secant[1], secant[2],
+              secant[2] / secant[1]);
+  EXPECT_LT(held[2] / held[1], bound);
+  EXPECT_GT(secant[2] / secant[1], bound);
+  EXPECT_LT(secant[2], held[2]);
+}
+
+// The secant exchange keeps the previous exchange's displacements: they are in the checkpoint, so a
+// run killed between checkpoints and restarted, and a run on 2 threads, give bitwise the
+// uninterrupted 1-thread run (the cars on the embankment case of RestartThreadsAndPartitions,
+// substructure interval 5: the checkpoint at step 200 holds the exchange at step 195).
+TEST(TrainTrackCli, TheSecantExchangeRestartsBitwiseOnAnyThreadCount) {
+  const fs::path ref = scratch("secant_ref"), killed = scratch("secant_killed"), two = scratch("secant_two");
+  const std::string c = kCase + " --set track.rail_seat_exchange=secant";
+  const auto r = runHstsim("run " + c + " -q --threads 1 -o '" + ref.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(runHstsim("run " + c + " -q --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=350").code, 137);
+  const auto kr = runHstsim("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  ASSERT_EQ(runHstsim("run " + c + " -q --threads 2 -o '" + two.string() + "'").code, 0);
+  expectIdenticalResults(ref / "results.h5", two / "results.h5");
 }
