@@ -279,4 +279,15 @@ TEST(TrainTrackCli, TheSecantExchangeRestartsBitwiseOnAnyThreadCount) {
   expectIdenticalResults(ref / "results.h5", killed / "results.h5");
   ASSERT_EQ(runHstsim("run " + c + " -q --threads 2 -o '" + two.string() + "'").code, 0);
   expectIdenticalResults(ref / "results.h5", two / "results.h5");
+  // Across the sliding windows' shifts (the case of SlidingWindowsFollowTheTrainAndRestartBitwise:
+  // the kill follows the shift at ≈ 0.137 s, after the checkpoint at 0.1 s): the exchange after a
+  // shift predicts from the rates once (another basis), the same in the restarted run.
+  const std::string sliding = "cases/two_cars_viaduct_sliding.yaml --set track.rail_seat_exchange=secant";
+  const fs::path sref = scratch("secant_sliding_ref"), skilled = scratch("secant_sliding_killed");
+  ASSERT_EQ(runHstsim("run " + sliding + " -q --threads 1 -o '" + sref.string() + "'").code, 0);
+  EXPECT_EQ(runHstsim("run " + sliding + " -q --threads 1 -o '" + skilled.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=1450").code, 137);
+  ASSERT_EQ(runHstsim("restart '" + skilled.string() + "' -q").code, 0);
+  expectIdenticalResults(sref / "results.h5", skilled / "results.h5");
+  const Eigen::MatrixXd start = hstsim::io::ResultsReader(sref / "results.h5").read("rail/window_start");
+  EXPECT_NEAR(start(start.rows() - 1, 0), 2.225 + 2 * 6.5, 1e-9);
 }
