@@ -15,3 +15,5 @@ hstsim_add_gtest(test_yang_yau
   LIBS hstsim_app
   LABELS validation)
 target_include_directories(test_yang_yau PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(test_yang_yau PRIVATE HSTSIM_EXE="$<TARGET_FILE:hstsim>")
+add_dependencies(test_yang_yau hstsim)

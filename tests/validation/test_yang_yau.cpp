@@ -22,6 +22,7 @@
 #include "hstsim/core/error.hpp"
 #include "app/runner.hpp"
 #include "app/simulation.hpp"
+#include "support/cli_run.hpp"
 #include "support/memory_recorder.hpp"
 
 using namespace hstsim;
@@ -257,4 +258,24 @@ TEST(VehicleBridge, SprungMassesOnTheBareDeckRefuseWhatTheyDoNotModel) {
   const std::string step = message({"sprung_masses.integrator.max_step=3e-5"});
   EXPECT_NE(step.find("sprung_masses: with sprung_masses.integrator.method sdirk, simulation.macro_step must be a multiple of its max_step"),
             std::string::npos) << step;
+}
+
+// The masses on the bare deck restart bitwise after kill -9 between checkpoints (the exchange has no
+// state of its own: it is redone from both sides' states at the first step) and give the same
+// results on 2 threads.
+TEST(VehicleBridge, SprungMassesOnTheBareDeckRestartBitwiseOnAnyThreadCount) {
+  auto run = [](const std::string& args, const std::string& env = "") {
+    return test::runCli("hstsim_yang_yau", HSTSIM_EXE, args, env, HSTSIM_SOURCE_DIR);
+  };
+  const std::filesystem::path ref = test::scratchPath("hstsim_yang_yau", "ref"), killed = test::scratchPath("hstsim_yang_yau", "killed"),
+                              two = test::scratchPath("hstsim_yang_yau", "two");
+  // Checkpoints every 0.2 s (steps 2000, 4000, …): the kill at step 4700 redoes 4000 … 4700.
+  const std::string c = "run cases/validation/yang_yau_sprung_mass_25m.yaml --set checkpoint.interval=0.2 -q";
+  ASSERT_EQ(run(c + " --threads 1 -o '" + ref.string() + "'").code, 0);
+  EXPECT_EQ(run(c + " --threads 1 -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=4700").code, 137);
+  const auto r = run("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(r.code, 0) << r.err;
+  test::expectIdenticalResults(ref / "results.h5", killed / "results.h5");
+  ASSERT_EQ(run(c + " --threads 2 -o '" + two.string() + "'").code, 0);
+  test::expectIdenticalResults(ref / "results.h5", two / "results.h5");
 }
