@@ -163,7 +163,7 @@ struct CouplingsConfig {
     v.section("axle_loads", axle_loads, {"", "Moving axle loads on the bridge deck"});
     v.section("pantograph_contact", pantograph_contact, {"", "Penalty contact between the pantographs' strips and the contact wire"});
     v.section("pantograph_base", pantograph_base, {"", "Pantographs on car roofs (pantographs[].car): carbody motion at the mount to the base, base reaction to the carbody"});
-    v.section("train_supply", train_supply, {"", "The longitudinal train's pantographs on the traction network (power_supply): power drawn at their chainage, voltage back to the drives"});
+    v.section("train_supply", train_supply, {"", "The longitudinal (or else the multibody) train's pantographs on the traction network (power_supply): power drawn at their chainage, voltage back to the drives"});
   }
 };
 
@@ -451,7 +451,7 @@ struct CaseConfig {
     v.check(catenary.has_value() == !pantographs.empty(), "catenary", "catenary and pantographs come together");
     checkMasts(v);
     if (power_supply) power_supply->checkRun(v, simulation.start_time, simulation.start_time + simulation.duration);
-    if (power_supply && longitudinal_train)
+    if (power_supply && (longitudinal_train || (multibody_train && multibody_train->traction && multibody_train->traction->electrical)))
       v.check(couplings.train_supply.track < static_cast<int>(power_supply->line.tracks.size()), "couplings",
               "couplings.train_supply.track must name a track of power_supply.line.tracks (it has " + std::to_string(power_supply->line.tracks.size()) + ")");
     v.check(bridge.has_value() || track.has_value() || catenary.has_value() || vehicle.has_value() || longitudinal_train.has_value() ||

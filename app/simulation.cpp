@@ -251,9 +251,15 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     // The longitudinal train's drives on the network: its pantographs load the network, the
     // voltage limits the drives (coupling/traction_power). Exchanged at the network's solve
     // interval, before the train advances (the train was added first).
-    if (longitudinal_train_ && longitudinal_train_->pantographCount() > 0) {
+    // The multibody train's drives likewise (multibody_train.traction.electrical).
+    train::PantographLoad* electric = nullptr;
+    if (longitudinal_train_ && longitudinal_train_->pantographCount() > 0)
+      electric = longitudinal_train_.get();
+    else if (multibody_train_ && multibody_train_->pantographCount() > 0)
+      electric = multibody_train_.get();
+    if (electric) {
       const int interval = config_.power_supply->interval > 0 ? static_cast<int>(std::llround(every)) : 1;
-      train_supply_ = std::make_unique<coupling::TrainOnPowerSupply>("train_supply", interval, *longitudinal_train_, *power_supply_, *config_.power_supply,
+      train_supply_ = std::make_unique<coupling::TrainOnPowerSupply>("train_supply", interval, *electric, *power_supply_, *config_.power_supply,
                                                                      config_.couplings.train_supply.track);
       scheduler_.add(*train_supply_);
     }

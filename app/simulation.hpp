@@ -115,7 +115,7 @@ class Simulation {
   std::unique_ptr<coupling::PantographsOnCars> pantograph_base_;  // pantographs on car roofs
   std::unique_ptr<train::LongitudinalTrain> longitudinal_train_;
   std::unique_ptr<power_supply::TractionPowerSupply> power_supply_;  // the traction network (issue 17)
-  std::unique_ptr<coupling::TrainOnPowerSupply> train_supply_;       // the longitudinal train's drives on it
+  std::unique_ptr<coupling::TrainOnPowerSupply> train_supply_;       // the longitudinal (or else the multibody) train's drives on it
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<line::LineStatistics> statistics_;

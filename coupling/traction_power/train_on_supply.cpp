@@ -2,11 +2,11 @@
 
 namespace hstsim::coupling {
 
-TrainOnPowerSupply::TrainOnPowerSupply(std::string name, int interval, train::LongitudinalTrain& train, power_supply::TractionPowerSupply& supply,
+TrainOnPowerSupply::TrainOnPowerSupply(std::string name, int interval, train::PantographLoad& train, power_supply::TractionPowerSupply& supply,
                                        const power_supply::PowerSupplyConfig& config, int track)
     : Coupling(std::move(name), interval), train_(train), supply_(supply) {
   for (std::size_t k = 0; k < train_.pantographCount(); ++k)
-    index_.push_back(supply_.addPantograph(train_.name() + "_pantograph_" + std::to_string(k + 1), track));
+    index_.push_back(supply_.addPantograph(train_.loadComponent().name() + "_pantograph_" + std::to_string(k + 1), track));
   for (const auto& n : config.neutral_sections) neutral_.push_back({n.start, n.end});
 }
 

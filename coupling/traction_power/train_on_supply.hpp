@@ -1,5 +1,5 @@
 #pragma once
-// The electro-mechanical loop between the longitudinal train's drives and the traction power
+// The electro-mechanical loop between a train's drives (longitudinal or multibody) and the traction power
 // supply (issue 17; traction_power.md §10, §11.2–3). Every exchange:
 //  - each pantograph of the train loads the network at its chainage with the power the drives
 //    draw there (+ motoring, − regenerating; P_panto of §10, from the train's current state);
@@ -20,7 +20,7 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "subsystems/power_supply/power_supply_component.hpp"
-#include "subsystems/train/longitudinal_train_component.hpp"
+#include "subsystems/train/pantograph_load.hpp"
 
 namespace hstsim::coupling {
 
@@ -28,18 +28,19 @@ class TrainOnPowerSupply final : public Coupling {
  public:
   // Adds one network pantograph per train pantograph (on `track` of the line) to the supply;
   // call before the scheduler initialises.
-  TrainOnPowerSupply(std::string name, int interval, train::LongitudinalTrain& train, power_supply::TractionPowerSupply& supply,
+  // The train: the longitudinal or the multibody train (train::PantographLoad).
+  TrainOnPowerSupply(std::string name, int interval, train::PantographLoad& train, power_supply::TractionPowerSupply& supply,
                      const power_supply::PowerSupplyConfig& config, int track);
 
   void exchange(double t) override;
-  std::vector<const Component*> targets() const override { return {&train_, &supply_}; }
-  std::vector<const Component*> sources() const override { return {&train_, &supply_}; }
+  std::vector<const Component*> targets() const override { return {&train_.loadComponent(), &supply_}; }
+  std::vector<const Component*> sources() const override { return {&train_.loadComponent(), &supply_}; }
 
   // True when chainage s lies inside a neutral section.
   bool inNeutralSection(double s) const;
 
  private:
-  train::LongitudinalTrain& train_;
+  train::PantographLoad& train_;
   power_supply::TractionPowerSupply& supply_;
   std::vector<std::size_t> index_;            // network pantograph of train pantograph k
   std::vector<std::array<double, 2>> neutral_;  // [start, end] of each neutral section, m

@@ -39,6 +39,9 @@ void mountedDriveDerivative(const DriveConfig& c, const double* y, const Mounted
     o.motor_torque = motorTorque(c.motor, y + kMountedCurrentD);
     o.electrical_power = 1.5 * (f.u_d * y[kMountedCurrentD] + f.u_q * y[kMountedCurrentQ]);
   }
+  // Ripple from what the averaged motor models leave out (the inverter's and the 4QC's
+  // harmonics, §5): on the air-gap torque, so the rotor, the coupling and the energy see it.
+  o.motor_torque *= 1.0 + in.torque_ripple;
   // Coupling and gear (rigid mesh; the efficiency by the direction of the power flow, so the
   // loss is ≥ 0 both ways).
   const double rel = wm - i * ww;

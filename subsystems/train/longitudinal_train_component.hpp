@@ -8,10 +8,11 @@
 
 #include "hstsim/core/cosim.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
+#include "subsystems/train/pantograph_load.hpp"
 
 namespace hstsim::train {
 
-class LongitudinalTrain final : public Component {
+class LongitudinalTrain final : public Component, public PantographLoad {
  public:
   LongitudinalTrain(std::string name, const LongitudinalTrainConfig& config);
 
@@ -27,11 +28,12 @@ class LongitudinalTrain final : public Component {
   IntegratorStatistics statistics() const override;
 
   // Electrical interface (traction; the power-supply coupling calls these once per exchange).
-  std::size_t pantographCount() const { return model_.pantographCount(); }
-  double pantographChainage(std::size_t k) const { return model_.pantographChainage(state_, k); }  // m, now
-  double pantographPower(std::size_t k) const;  // W drawn (+ motoring, − regeneration)
-  void setSupplyVoltage(std::size_t k, double volts) { model_.setSupplyVoltage(state_, k, volts); }  // V RMS, held
-  void setCollecting(std::size_t k, bool on) { model_.setCollecting(state_, k, on); }
+  const Component& loadComponent() const override { return *this; }
+  std::size_t pantographCount() const override { return model_.pantographCount(); }
+  double pantographChainage(std::size_t k) const override { return model_.pantographChainage(state_, k); }  // m, now
+  double pantographPower(std::size_t k) const override;  // W drawn (+ motoring, − regeneration)
+  void setSupplyVoltage(std::size_t k, double volts) override { model_.setSupplyVoltage(state_, k, volts); }  // V RMS, held
+  void setCollecting(std::size_t k, bool on) override { model_.setCollecting(state_, k, on); }
 
   const LongitudinalTrainModel& model() const { return model_; }
   const LongitudinalTrainState& state() const { return state_; }

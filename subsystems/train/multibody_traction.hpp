@@ -33,6 +33,11 @@ struct DrivenCarType {
   std::string name;
   CarKind kind = CarKind::kTrailer;
   int motored_axles = 0;  // the car's first motored_axles wheelsets from the front
+  // Davis running resistance of one car of this type, R = a + b|v| + c v² opposing its carbody's
+  // speed (the longitudinal car types' keys and meaning).
+  double resistance_a = 0.0;  // N
+  double resistance_b = 0.0;  // N·s/m
+  double resistance_c = 0.0;  // N·s²/m²
 
   template <class V>
   void visit(V& v) {
@@ -40,6 +45,9 @@ struct DrivenCarType {
     v.required("name", name, {"-", "A car type of multibody_train.car_types"});
     v.choice("kind", kind, {{"trailer", CarKind::kTrailer}, {"motor", CarKind::kMotor}}, {"-", "trailer or motor car"}, true);
     v.optional("motored_axles", motored_axles, {"-", "Motored wheelsets of the car, counted from its front (0 .. 4)"}, s::atLeast(0));
+    v.optional("resistance_a", resistance_a, {"N", "Davis running resistance of one car, constant term (on its carbody, opposing its speed)"}, s::nonNegative());
+    v.optional("resistance_b", resistance_b, {"N*s/m", "Davis running resistance of one car, linear term"}, s::nonNegative());
+    v.optional("resistance_c", resistance_c, {"N*s^2/m^2", "Davis running resistance of one car, aerodynamic term (give it to the lead car's type for a train-level c on the leading car)"}, s::nonNegative());
     v.check(motored_axles <= 4, "motored_axles", "a car has 4 wheelsets");
     v.check(kind == CarKind::kMotor || motored_axles == 0, "motored_axles", "a trailer car cannot carry traction motors (kind: trailer)");
   }
@@ -72,6 +80,9 @@ struct MultibodyElectricalConfig {
   double dc_capacitance = 0.06;     // F, all DC links of the train [chosen: 10 mF per motor car, 6 motor cars]
   double dc_voltage = 3000.0;       // V
   double dc_min_voltage = 2700.0;   // V, the inverters stop below it
+  traction::LimitTable traction_limit{{17.5e3, 19.0e3}, {0.0, 1.0}};      // [chosen §10], as the longitudinal train's
+  traction::LimitTable regeneration_limit{{27.5e3, 29.0e3}, {1.0, 0.0}};  // [chosen §10]
+  double hysteresis = 200.0;        // V, play on the voltage the limits read [chosen]
   std::vector<traction::PantographPlace> pantographs;
   std::vector<ContactLoss> contact_loss;
 
@@ -80,7 +91,10 @@ struct MultibodyElectricalConfig {
     namespace s = schema;
     v.optional("efficiency", efficiency, {"-", "Efficiency pantograph to wheel (transformer, converters, motor, gear)"}, s::Range{0.0, 1.0, true, false});
     v.optional("auxiliary_power", auxiliary_power, {"W", "Auxiliary power of the train"}, s::nonNegative());
-    v.optional("nominal_voltage", nominal_voltage, {"V", "Supply voltage (RMS) at the pantographs"}, s::positive());
+    v.optional("nominal_voltage", nominal_voltage, {"V", "Supply voltage (RMS) at the pantographs while no power-supply network sets it"}, s::positive());
+    v.section("traction_limit", traction_limit, {"", "I_max/I_rated vs pantograph voltage when motoring (read with a power-supply network)"});
+    v.section("regeneration_limit", regeneration_limit, {"", "I_max/I_rated vs pantograph voltage when regenerating"});
+    v.optional("hysteresis", hysteresis, {"V", "Width of the hysteresis (play) on the voltage the limits read"}, s::nonNegative());
     v.optional("dc_capacitance", dc_capacitance, {"F", "DC-link capacitance of the train"}, s::positive());
     v.optional("dc_voltage", dc_voltage, {"V", "DC-link voltage while collecting"}, s::positive());
     v.optional("dc_min_voltage", dc_min_voltage, {"V", "DC-link voltage below which traction stops"}, s::positive());
@@ -93,14 +107,67 @@ struct MultibodyElectricalConfig {
   }
 };
 
+// The brakes of the multibody train: the longitudinal train's blending (traction::BrakeConfig:
+// service and emergency decelerations, the brake cylinders' lag, the electric brake's fade),
+// disc brakes on every wheelset whose clamp force the brake control sets from its share of the
+// pneumatic demand at the pads' friction, and wheel-slide protection per wheelset on its slip.
+struct DiscBrakeConfig {
+  double pad_friction = 0.35;    // -, pad on disc [chosen: organic/sintered pads 0.3–0.4]
+  double friction_radius = 0.25; // m, mean friction radius of the discs [chosen: Ø 640–670 mm discs]
+  int discs = 4;                 // friction faces' pairs per wheelset [chosen: 2 wheel-mounted discs, both faces]
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("pad_friction", pad_friction, {"-", "Friction coefficient of the pads on the discs"}, s::positive());
+    v.optional("friction_radius", friction_radius, {"m", "Mean friction radius of the discs"}, s::positive());
+    v.optional("discs", discs, {"-", "Friction faces per wheelset (each with its own pad and clamp force)"}, s::atLeast(1));
+  }
+};
+
+struct MultibodyBrakeConfig : traction::BrakeConfig {
+  DiscBrakeConfig disc;
+  traction::AntiSlipConfig slide_protection;  // acts on the discs of every wheelset
+
+  template <class V>
+  void visit(V& v) {
+    traction::BrakeConfig::visit(v);
+    v.section("disc", disc, {"", "Disc brakes on every wheelset: pad friction, friction radius, faces"});
+    v.section("slide_protection", slide_protection,
+              {"", "Wheel-slide protection of the disc brakes per wheelset on its slip (the anti-slip law: cut above slip_speed, ramp back below); "
+                   "the electric brake goes through the drives' anti_slip"});
+  }
+};
+
+// One component of the motors' torque ripple (traction_power.md §5, the MBS form
+// T_e(t) = T_avg [1 + Σ a_k sin(2π f_k t + φ_k)]): a harmonic the averaged motor models do not
+// produce — the 100 Hz beat of the single-phase 4QC's DC-link ripple, a PWM or slot harmonic at
+// a fixed frequency.
+struct RippleComponent {
+  double frequency = 100.0;  // Hz
+  double amplitude = 0.0;    // -, share of the air-gap torque
+  double phase = 0.0;        // rad
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.required("frequency", frequency, {"Hz", "Frequency of the ripple component"}, s::positive());
+    v.required("amplitude", amplitude, {"-", "Amplitude as a share of the air-gap torque"}, s::between(0.0, 1.0));
+    v.optional("phase", phase, {"rad", "Phase at t = 0"});
+  }
+};
+
 struct MultibodyTractionConfig {
   std::vector<DrivenCarType> car_types;
   traction::DriveConfig drive;
   traction::EffortEnvelope tractive_effort;
   traction::DriverConfig driver;
+  std::optional<traction::EffortEnvelope> electric_brake;  // absent: no electric brake (pneumatic only)
+  MultibodyBrakeConfig brake;
   double friction_scale = 1.0;                           // -, on the contact's friction outside the sections
   std::vector<traction::AdhesionSection> low_adhesion;   // friction scales by chainage
   std::optional<MultibodyElectricalConfig> electrical;   // absent: an ideal supply, always collecting
+  std::vector<RippleComponent> torque_ripple;            // on every motor's air-gap torque (the same phase on all)
 
   template <class V>
   void visit(V& v) {
@@ -110,24 +177,24 @@ struct MultibodyTractionConfig {
                    "the wheelset's spin inertia, radius and creep come from the car and its contact, so wheel_radius, wheel_inertia, "
                    "gear_inertia and the axle torsion keys are not used here"});
     v.section("tractive_effort", tractive_effort, {"", "Tractive-effort envelope of the whole train vs speed (shared equally by the motored axles)"}, true);
-    v.section("driver", driver, {"", "Driver's notch programme (traction notches 0 .. 1; braking is not modelled on the multibody train)"}, true);
+    v.section("driver", driver, {"", "Driver's programme: traction (+) and service-brake (-) notches vs time or chainage, or a target speed; emergency brake"}, true);
+    v.optionalSection("electric_brake", electric_brake, {"", "Electric (regenerative) brake envelope of the whole train vs speed (absent: pneumatic brakes only)"});
+    v.section("brake", brake, {"", "Brake blending (electric first, disc brakes on all wheelsets for the rest), disc brakes, wheel-slide protection"});
     v.optional("friction_scale", friction_scale, {"-", "Factor on the wheel-rail contact's friction outside the low-adhesion sections"},
                schema::between(0.0, 1.0));
     v.list("low_adhesion", low_adhesion, {"", "Low-adhesion sections: chainage ranges with a factor on the contact's friction (each wheelset reads its own chainage)"});
     v.optionalSection("electrical", electrical, {"", "Pantographs, DC link and losses of contact (absent: an ideal supply)"});
+    v.list("torque_ripple", torque_ripple, {"", "Torque ripple on every motor's air-gap torque, T_e (1 + sum a_k sin(2 pi f_k t + phi_k)) (inverter/4QC harmonics the motor models do not produce)"});
     bool motors = false;
     for (const DrivenCarType& c : car_types) motors = motors || c.motored_axles > 0;
     v.check(motors, "car_types", "no car type has motored_axles > 0");
-    bool traction_only = driver.mode != traction::DriverMode::kTargetSpeed;
-    for (double n : driver.notch) traction_only = traction_only && n >= 0.0;
-    v.check(traction_only, "driver", "the multibody train's driver takes traction notches (>= 0, modes notch_time or notch_chainage): braking and the target-speed controller are not modelled here");
-    v.check(driver.emergency_time >= 1e29, "driver.emergency_time", "the multibody train has no brake model");
   }
   double frictionAt(double chainage) const;
 };
 
-// The drives of a multibody train: per motored axle its car, wheelset and bogie frame, the
-// drive's states with their Zhai history, and the energy integrals.
+// The drives and brakes of a multibody train: per motored axle its car, wheelset and bogie
+// frame, the drive's states with their Zhai history; per wheelset its disc brake and its
+// wheel-slide protection; per car its Davis resistance; the energy integrals.
 class MultibodyDrives {
  public:
   // cars: the train's cars (formation order); type_names: each car's type. Throws InputError
@@ -136,19 +203,31 @@ class MultibodyDrives {
                   const std::vector<std::string>& formation, const std::vector<vehicle::Car*>& cars, double total_mass);
 
   std::size_t axleCount() const { return axles_.size(); }
+  std::size_t wheelsetCount() const { return wheelsets_.size(); }
   const MultibodyTractionConfig& config() const { return config_; }
   // The per-axle torque command (motor side) from the notch and the speed (the envelope shared equally).
   double torqueCommand(double notch, double speed) const;
   double notchRate() const { return notch_rate_; }
+  // The driver's notch target at time t (lead car at `chainage`, train at `speed`): the
+  // programme, or the target-speed controller's clamp(gain (v* − v), −1, 1).
+  double notchTarget(double t, double chainage, double speed) const;
+  // Once per macro step from t to t + h, after updateSupply: the blending of the applied notch
+  // (traction, or service brake: electric first up to its envelope × fade × regeneration limit,
+  // the pneumatic demand for the rest; emergency: pneumatic only), the brake cylinders' lag over
+  // the step (exact for the step's constant demand; the discs take its mean over the step).
+  // Returns the per-axle motor torque command (< 0: electric brake).
+  double command(double t, double h, double notch, double speed);
 
   void initialize(double speed);
   // Friction scales at the wheelsets of car i (its frames at time t), into the car's input.
   void setFriction(std::size_t car, double t);
   // Zhai's first-order rule for car i's axles and its energy integrals (first: no history).
   void predict(std::size_t car, double dt, bool first);
-  // The drives' torques of car i from their states and the car's current spin: wheelset and
-  // bogie-frame moments into the car's external loads (those bodies carry nothing else there).
+  // The drives' and disc brakes' torques of car i from their states and the car's current spin:
+  // wheelset and bogie-frame moments into the car's external loads (those bodies carry nothing
+  // else there); the car's Davis resistance at its carbody's speed (carbodyForce).
   void applyLoads(std::size_t car, double torque_command);
+  double carbodyForce(std::size_t car) const { return resistance_force_[car]; }  // N along the track (−R)
   // After the car's step: the rates of its axles' states and energies (slip from its contact).
   void rates(std::size_t car, double torque_command);
 
@@ -161,42 +240,79 @@ class MultibodyDrives {
   };
   const Axle& axle(std::size_t a) const { return axles_[a]; }
   const double* state(std::size_t a) const { return y_.data() + a * traction::kMountedStride; }
+  struct Wheelset {
+    std::size_t car = 0;
+    int wheelset = 0, body = 0, bogie = 0;
+    double clamp_force = 0;  // N per friction face
+    double disc_torque = 0;  // N·m braking the wheelset (its reaction on the bogie frame)
+    double slip_speed = 0;   // m/s
+  };
+  const Wheelset& wheelset(std::size_t w) const { return wheelsets_[w]; }
+  double slideFactor(std::size_t w) const { return b_[w]; }
   // Energy integrals (J): per axle airgap work, gear + coupling losses, work on the wheelset and
-  // bogie (∫T_axle(ω_w − θ̇_bogie)); per car the creep dissipation of all its wheels.
+  // bogie (∫T_axle(ω_w − θ̇_bogie)); per car the creep dissipation of all its wheels; per
+  // wheelset the discs' dissipation ∫T_b(ω_w − θ̇_bogie); per car the resistance's ∫R v.
   enum Energy { kAirgap = 0, kLosses, kWheelWork, kEnergyStride };
   double energy(std::size_t a, Energy e) const { return e_[a * kEnergyStride + e]; }
   double creepDissipation(std::size_t car) const { return e_[axles_.size() * kEnergyStride + car]; }
+  double discDissipation(std::size_t w) const { return e_[discIndex(w)]; }
+  double resistanceWork(std::size_t car) const { return e_[resistanceIndex(car)]; }
   double storedEnergy() const;  // Σ ½J_mω_m² + ½k_cφ²
+
+  // Train totals of the last command: the pneumatic demand after the cylinders' lag (N, ≥ 0),
+  // the electric brake commanded (N, ≥ 0), whether the emergency brake is on.
+  double pneumaticForce() const { return pneumatic_; }
+  double electricBrakeCommand() const { return electric_command_; }
+  double resistanceForce() const;  // N, Σ R over the cars now
 
   // The electrical side, once per macro step from t to t + h (no electrical section: always
   // 1): which pantographs collect (the coupling's flag and the prescribed losses of contact),
   // the DC link's energy (full while any collects, drawn down by the pantograph power while
-  // none does), the time each has been without contact. Returns the factor on the torque
-  // command (0 once the DC link is below its minimum voltage).
+  // none does), the time each has been without contact; the traction and regeneration limits
+  // of the voltages the network set. Returns the factor on the traction torque command (0 once
+  // the DC link is below its minimum voltage).
   double updateSupply(double t, double h);
   // Set by a coupling from the pantograph–catenary contact (contact force > 0); default true.
   void setCollecting(std::size_t pantograph, bool on) { contact_[pantograph] = on ? 1.0 : 0.0; }
+  // Set by the power-supply coupling (RMS V, held until the next); default the nominal voltage.
+  void setSupplyVoltage(std::size_t pantograph, double volts);
   std::size_t pantographCount() const { return collecting_.size(); }
   bool collecting(std::size_t k) const { return collecting_[k] != 0.0; }
-  double pantographCurrent(std::size_t k) const;  // A RMS, 0 without contact
-  double pantographPower() const;                 // W drawn by the train now (P_wheel/η + P_aux)
+  double pantographCurrent(std::size_t k) const;  // A RMS at the held voltage, 0 without contact
+  // W drawn by the train now: P_wheel/η + P_aux motoring, P_wheel η + P_aux regenerating
+  // (P_wheel = Σ T_e ω_m η_gear < 0), 0 while no pantograph collects.
+  double pantographPower() const;
+  double pantographPower(std::size_t k) const;   // its share (equal over the collecting ones)
+  double supplyVoltage(std::size_t k) const { return voltage_[k]; }
   double dcVoltage() const;                       // V, from the DC link's energy
   double contactLossTime(std::size_t k) const { return lost_[k]; }  // s without contact since the start
   double tractionFactor() const { return traction_factor_; }
+  double regenerationFactor() const { return regeneration_factor_; }
 
   void saveState(StateArchive& a, const std::string& prefix) const;
   void loadState(const StateArchive& a, const std::string& prefix);
 
  private:
   std::vector<double> contact_, collecting_, lost_;  // per pantograph: coupling flag, collecting now, time lost (s)
-  double dc_energy_ = 0, traction_factor_ = 1;
+  std::vector<double> voltage_, memory_;             // per pantograph: held voltage, the limits' play memory (V)
+  double dc_energy_ = 0, traction_factor_ = 1, regeneration_factor_ = 1, supply_factor_ = 1;
+  double pneumatic_ = 0, pneumatic_mean_ = 0, electric_command_ = 0;
   MultibodyTractionConfig config_;
   std::vector<vehicle::Car*> cars_;
   std::vector<Axle> axles_;
   std::vector<std::vector<std::size_t>> axles_of_car_;
+  std::vector<Wheelset> wheelsets_;
+  std::vector<std::vector<std::size_t>> wheelsets_of_car_;
+  std::vector<double> car_mass_, resistance_force_, resistance_power_;
+  std::vector<const DrivenCarType*> car_type_;  // null: not listed (no resistance)
+  double total_mass_ = 0;
   double r0_ = 0, notch_rate_ = 0;
-  // States, rates now and one step back; energies likewise (axles × kEnergyStride, then cars).
+  // States, rates now and one step back; energies likewise (axles × kEnergyStride, cars, wheelsets, cars).
   std::vector<double> y_, dy_, dy_prev_, e_, de_, de_prev_;
+  std::vector<double> b_, db_, db_prev_;  // per wheelset: the slide protection's factor on its disc torque
+  std::size_t discIndex(std::size_t w) const { return axles_.size() * kEnergyStride + cars_.size() + w; }
+  std::size_t resistanceIndex(std::size_t car) const { return axles_.size() * kEnergyStride + cars_.size() + wheelsets_.size() + car; }
+  double wheelsetSpin(const vehicle::Car& c, int body) const;  // ω_w, absolute (rad/s)
   void evaluateAxle(std::size_t a, double torque_command, double* dy);
 };
 

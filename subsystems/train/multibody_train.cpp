@@ -330,6 +330,7 @@ void MultibodyTrain::applyEndLoads(std::size_t i, double t, const CarEndState* f
   l.fill(0.0);
   for (const ForceProgramme& f : config_.forces)
     if (f.car == static_cast<int>(i)) l[0] += f.at(t);
+  if (drives_) l[0] += drives_->carbodyForce(i);  // Davis resistance
   if (front_end)
     for (std::size_t k = 0; k < 6; ++k) l[k] += front_end->rear[k];
   if (rear_end)
@@ -453,6 +454,15 @@ void MultibodyTrain::partitionStep(int g, double t_new, double tau, bool first) 
   }
 }
 
+std::size_t MultibodyTrain::pantographCount() const {
+  return config_.traction && config_.traction->electrical ? config_.traction->electrical->pantographs.size() : 0;
+}
+
+double MultibodyTrain::pantographChainage(std::size_t k) const {
+  const traction::PantographPlace& p = config_.traction->electrical->pantographs.at(k);
+  return cars_[static_cast<std::size_t>(p.car)]->chainageAt(t_) + p.offset;
+}
+
 double MultibodyTrain::relativeForce() const {
   const double r0 = cars_.front()->model().contact().rollingRadius();
   double f = 0;
@@ -497,13 +507,13 @@ void MultibodyTrain::updateFrameMotion(double t, double h) {
   const double V = cars_.front()->speedAt(t);
   for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, frame_acceleration_);
   if (drives_) {
-    const traction::DriverConfig& d = drives_->config().driver;
-    const double target = d.programme(d.mode == traction::DriverMode::kNotchChainage ? cars_.front()->chainageAt(t) : t);
+    const double target = drives_->notchTarget(t, cars_.front()->chainageAt(t), V);
     // The longitudinal train's applied-notch law (rate-limited first-order approach), one
-    // explicit step per macro step; the torque command is held over the step.
+    // explicit step per macro step; the torque command and the brakes' demand are held over the step.
     const double step = std::clamp((target - notch_) / 0.1, -drives_->notchRate(), drives_->notchRate()) * h;
     notch_ = std::abs(step) < std::abs(target - notch_) ? notch_ + step : target;
-    torque_command_ = drives_->torqueCommand(notch_, V) * drives_->updateSupply(t, h);
+    drives_->updateSupply(t, h);
+    torque_command_ = drives_->command(t, h, notch_, V);
   }
 }
 
@@ -579,8 +589,11 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
     s.slip_speed = out.declare({q + "slip_speed", "m/s", "Wheelset circumferential speed minus its speed over the rail", axles});
     s.creep_force = out.declare({q + "creep_force", "N", "Longitudinal creep force of the wheelset's two wheels (contact model)", axles});
     s.motor_speed = out.declare({q + "motor_speed", "rad/s", "Motor speed", axles});
-    s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy",
-                            {"airgap", "losses", "wheel_work", "creep_dissipation", "stored"}});
+    s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy, "
+                                                 "disc brakes' dissipation, work against the Davis resistance",
+                            {"airgap", "losses", "wheel_work", "creep_dissipation", "stored", "disc_brakes", "resistance"}});
+    s.brake = out.declare({q + "brake", "N", "Train totals: pneumatic demand after the brake cylinders' lag, electric brake commanded, disc brake force at the rail (sum of T_b/r0), Davis resistance",
+                           {"pneumatic_demand", "electric_command", "disc_force", "resistance"}});
     if (drives_->config().electrical.has_value()) {
       std::vector<std::string> pans;
       for (std::size_t k = 0; k < drives_->pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
@@ -621,11 +634,16 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
     put(traction_series_.slip_speed, [&](std::size_t a) { return d.axle(a).slip_speed; });
     put(traction_series_.creep_force, [&](std::size_t a) { return d.axle(a).creep_force; });
     put(traction_series_.motor_speed, [&](std::size_t a) { return d.state(a)[traction::kMountedMotorSpeed]; });
-    double e[5] = {0, 0, 0, 0, d.storedEnergy()};
+    double e[7] = {0, 0, 0, 0, d.storedEnergy(), 0, 0};
     for (std::size_t a = 0; a < na; ++a)
       e[0] += d.energy(a, MultibodyDrives::kAirgap), e[1] += d.energy(a, MultibodyDrives::kLosses), e[2] += d.energy(a, MultibodyDrives::kWheelWork);
-    for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i);
-    out.record(traction_series_.energy, std::span<const double>(e, 5));
+    for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i), e[6] += d.resistanceWork(i);
+    double disc = 0;
+    for (std::size_t w = 0; w < d.wheelsetCount(); ++w) e[5] += d.discDissipation(w), disc += d.wheelset(w).disc_torque;
+    out.record(traction_series_.energy, std::span<const double>(e, 7));
+    const double r0 = cars_.front()->model().contact().rollingRadius();
+    const double b[4] = {d.pneumaticForce(), d.electricBrakeCommand(), disc / r0, d.resistanceForce()};
+    out.record(traction_series_.brake, std::span<const double>(b, 4));
     if (drives_->config().electrical.has_value()) {
       const double r[3] = {d.pantographPower(), d.dcVoltage(), d.tractionFactor()};
       out.record(traction_series_.supply, std::span<const double>(r, 3));

@@ -56,6 +56,7 @@
 #include "hstsim/core/schema.hpp"
 #include "subsystems/train/longitudinal_train.hpp"
 #include "subsystems/train/multibody_traction.hpp"
+#include "subsystems/train/pantograph_load.hpp"
 #include "subsystems/vehicle/car.hpp"
 #include "subsystems/vehicle/car_outputs.hpp"
 
@@ -188,7 +189,7 @@ struct CarEndState {
   std::vector<double> modal_front, modal_rear;
 };
 
-class MultibodyTrain final : public Component, public StopSource, public FieldSource {
+class MultibodyTrain final : public Component, public StopSource, public FieldSource, public PantographLoad {
  public:
   MultibodyTrain(std::string name, const MultibodyTrainConfig& config, const vehicle::WheelRailContactModel& contact,
                  const line::Alignment& alignment, const line::TrackIrregularity* irregularity);
@@ -223,6 +224,15 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   double frameAcceleration() const { return frame_acceleration_; }
   double notch() const { return notch_; }
   const MultibodyDrives* drives() const { return drives_.get(); }
+  MultibodyDrives* drives() { return drives_.get(); }
+  // The drives' electrical side for the power-supply coupling (traction.electrical.pantographs;
+  // none without drives or an electrical section).
+  const Component& loadComponent() const override { return *this; }
+  std::size_t pantographCount() const override;
+  double pantographChainage(std::size_t k) const override;
+  double pantographPower(std::size_t k) const override { return drives_->pantographPower(k); }
+  void setSupplyVoltage(std::size_t k, double volts) override { drives_->setSupplyVoltage(k, volts); }
+  void setCollecting(std::size_t k, bool on) override { drives_->setCollecting(k, on); }
   // Σ m v_x + Σ J/r0 ω_spin over the bodies' motion relative to the frames (kg·m/s): what the
   // frames' acceleration keeps at zero.
   double relativeMomentum() const;
@@ -256,7 +266,7 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   int frame_series_ = -1;
   struct TractionSeries {
     int motor_torque = -1, axle_torque = -1, reference = -1, slip_factor = -1, slip_speed = -1, creep_force = -1, motor_speed = -1, energy = -1;
-    int supply = -1, current = -1, contact_loss = -1, reaction = -1;
+    int supply = -1, current = -1, contact_loss = -1, reaction = -1, brake = -1;
   } traction_series_;
   std::vector<std::unique_ptr<vehicle::CarModel>> models_;  // one per car type (+ the held car's)
   std::vector<std::unique_ptr<vehicle::Car>> cars_;

@@ -1,12 +1,16 @@
 // Traction drives on the multibody train (issue 17): the torque on the wheelset's spin, its
 // reaction on the bogie frame, the creep of the car's own contact (S1002 / UIC60 1:40, Polach
 // dry) transmitting it, the train's free longitudinal motion, anti-slip on low adhesion, the
-// bogie's axle-load transfer, the energy balance, restart and threads bitwise.
+// bogie's axle-load transfer, the energy balance, restart and threads bitwise; braking (blended
+// electric + disc brakes, wheel-slide protection, Davis resistance) against the longitudinal
+// train; the dq/FOC motor; the train on the 2x25 kV network.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <cstdio>
 #include <vector>
 
@@ -16,6 +20,9 @@
 #include "hstsim/io/config_tree.hpp"
 #include "hstsim/io/config_visitors.hpp"
 #include "subsystems/train/multibody_train.hpp"
+#include "subsystems/train/longitudinal_train.hpp"
+#include "subsystems/power_supply/power_supply_component.hpp"
+#include "coupling/traction_power/train_on_supply.hpp"
 
 using namespace hstsim;
 using namespace hstsim::train;
@@ -413,4 +420,356 @@ TEST(MultibodyTraction, ContactLossCutsCurrentAndTorqueAfterTheDcLinkHoldUp) {
   EXPECT_EQ(d.tractionFactor(), 1.0);
   EXPECT_NEAR(d.axle(0).out.motor_torque, T0, 1e-3 * T0);
   EXPECT_NEAR(d.contactLossTime(0), 0.02 + 0.2, 1e-9);  // 11 % of the 2 s
+}
+
+namespace {
+// The library's traction section (drives, envelopes, brakes) for the multibody train with the
+// longitudinal library's Davis terms per car, plus `more` (YAML lines inside traction).
+std::string libraryTraction(const std::string& formation, double speed, const std::string& more, double step = 2.5e-4) {
+  char buf[4096];
+  std::snprintf(buf, sizeof buf,
+                "formation: %s\nspeed: %.17g\nstart: 100.0\nlongitudinal_motion: free\n"
+                "integrator: {method: zhai, step: %.17g}\n"
+                "traction:\n"
+                "  include: ../library/traction_crh380a_multibody.yaml\n%s",
+                formation.c_str(), speed, step, more.c_str());
+  return buf;
+}
+
+// Lead car's chainage along the line: its frame plus its carbody's x relative to it.
+double leadChainage(const MultibodyTrain& t) {
+  const vehicle::Car& c = t.car(0);
+  return c.chainageAt(c.time()) + c.q()(6 * c.model().description().carbody);
+}
+double leadSpeed(const MultibodyTrain& t) {
+  const vehicle::Car& c = t.car(0);
+  return t.frameSpeed() + c.v()(6 * c.model().description().carbody);
+}
+
+// The longitudinal train of the same library (cases/library/traction_crh380a.yaml), with `more`.
+train::LongitudinalTrainConfig longitudinal(const std::string& more) {
+  train::LongitudinalTrainConfig c;
+  io::readConfig(io::ConfigTree::parse("include: ../library/traction_crh380a.yaml\n" + more, vehicle_test::sourcePath("cases/train/test_longitudinal.yaml")), c);
+  return c;
+}
+}  // namespace
+
+// (g) Emergency brake from 350 km/h (pneumatic only, 1.1 m/s² of the train's mass through the
+// brake cylinders' 0.8 s lag, the Davis resistance of the longitudinal library per car) on a
+// motor car + trailer of multibody cars against the longitudinal train of the same two cars
+// (the same rule: shares by mass, discs on every wheelset of the multibody cars; the
+// longitudinal train's gear inertia set to 0 so that both carry the same rotating masses: the
+// wheelsets' 76 kg m² and the rotors' J_m i²). What differs is the wheel-rail side: the
+// multibody wheelsets transmit the disc torque through Polach creep under the axle loads the
+// bogies' pitch shifts, the longitudinal train's through its slip curve at static loads — the
+// speed the creep costs is not lost motion of the carbody, so both decelerate alike. Down to
+// 90 km/h (25 m/s), where the explicit step (0.25 ms) still resolves the spin's creep damping
+// (2 f11 r0²/(V J) h ≈ 0.54 there).
+TEST(MultibodyBrake, EmergencyBrakeFrom350AgainstTheLongitudinalTrain) {
+  const double v0 = 350.0 / 3.6, v_end = 25.0;
+  const std::string driver = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n";
+  MultibodyTrain mb("multibody_train", trainConfig(libraryTraction("[motor, trailer]", v0, driver)), fixture().contact, fixture().straight, nullptr);
+  mb.initialize(0.0);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "formation: [motor, trailer]\ntime_step: 1.0e-3\ninitial_speed: %.17g\n"
+                "traction:\n  drive: {gear_inertia: 0.0}\n  electrical: {pantographs: [{car: 0}]}\n  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n", v0);
+  const train::LongitudinalTrainConfig lc = longitudinal(buf);
+  train::LongitudinalTrainModel lm(lc);
+  train::LongitudinalTrainState ls = lm.initialState();
+  const double x_mb0 = leadChainage(mb), x_lt0 = ls.x[0];
+  std::vector<double> v_mb{v0}, v_lt{v0}, x_mb{0.0}, x_lt{0.0};
+  double t = 0;
+  while (v_mb.back() > v_end && t < 100.0) {
+    run(mb, t, t + 1.0);
+    for (int k = 0; k < 1000; ++k) lm.step(ls, 1e-3);
+    t += 1.0;
+    v_mb.push_back(leadSpeed(mb)), x_mb.push_back(leadChainage(mb) - x_mb0);
+    v_lt.push_back(ls.v[0]), x_lt.push_back(ls.x[0] - x_lt0);
+  }
+  ASSERT_LT(t, 100.0);
+  // Distance to v_end (linear interpolation between the 1 s samples, the same for both).
+  auto distanceTo = [&](const std::vector<double>& v, const std::vector<double>& x) {
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (v[k] <= v_end) return x[k - 1] + (x[k] - x[k - 1]) * (v[k - 1] - v_end) / (v[k - 1] - v[k]);
+    return -1.0;
+  };
+  const double d_mb = distanceTo(v_mb, x_mb), d_lt = distanceTo(v_lt, x_lt);
+  double worst = 0;
+  for (std::size_t k = 2; k < v_mb.size(); ++k) {  // mean deceleration over each second after the cylinders' first second
+    const double a_mb = v_mb[k - 1] - v_mb[k], a_lt = v_lt[k - 1] - v_lt[k];
+    worst = std::max(worst, std::abs(a_mb - a_lt) / a_lt);
+  }
+  std::printf("[figure] emergency brake 350 -> 90 km/h in %.0f s: distance multibody %.2f m, longitudinal %.2f m (%.2e); worst 1-s deceleration "
+              "difference %.2e; mean deceleration %.4f / %.4f m/s^2; motor car's disc force %.1f N, resistance %.1f N\n",
+              t, d_mb, d_lt, (d_mb - d_lt) / d_lt, worst, (v0 - v_end) / (t), (v0 - v_end) / (t), mb.drives()->pneumaticForce(), mb.drives()->resistanceForce());
+  // The same forces on the same masses: what is left are the multibody cars' suspension and
+  // car-end transients (the brake's onset sets the carbodies pitching on their air springs,
+  // ~1 Hz, lightly damped; over 1 s windows they shift the mean deceleration by up to ~1e-3)
+  // and the frames' one-macro-step lag (1 ms on 60 s). 0.5 % on each second's deceleration
+  // and 1e-3 on the distance.
+  EXPECT_NEAR(d_mb, d_lt, 1e-3 * d_lt);
+  EXPECT_LT(worst, 5e-3);
+  // The wheelsets did not skid (dry rail: μ ≈ 0.11 needed against Polach's 0.3+).
+  for (std::size_t w = 0; w < mb.drives()->wheelsetCount(); ++w) EXPECT_EQ(mb.drives()->slideFactor(w), 1.0);
+}
+
+// (h) Braking energy: a blended service brake from 350 km/h on a motor car + trailer — the
+// electric brake (a constant 50 kN envelope here, so that the discs take the rest of the
+// 0.9 m/s² demand on both cars) regenerates through the drives, the discs dissipate on every
+// wheelset, the Davis resistance on the carbodies: the kinetic energy the train loses (bodies'
+// translation and rotation, the rotors') = regenerated at the air gap + gear and coupling losses
+// + discs + resistance + creep dissipation of all wheels.
+TEST(MultibodyBrake, BrakingEnergyBalance) {
+  const std::string more =
+      "  driver: {mode: notch_time, at: [0.0], notch: [-1.0], jerk_limit: 2.0}\n"
+      "  electric_brake: {pieces: [{a: 5.0e4}]}\n";
+  MultibodyTrain train("multibody_train", trainConfig(libraryTraction("[motor, trailer]", 350.0 / 3.6, more)), fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const double E0 = kineticEnergy(train), S0 = train.drives()->storedEnergy();
+  run(train, 0.0, 3.0);
+  const MultibodyDrives& d = *train.drives();
+  double airgap = 0, losses = 0, creep = 0, disc = 0, res = 0;
+  for (std::size_t a = 0; a < d.axleCount(); ++a) airgap += d.energy(a, MultibodyDrives::kAirgap), losses += d.energy(a, MultibodyDrives::kLosses);
+  for (std::size_t i = 0; i < train.carCount(); ++i) creep += d.creepDissipation(i), res += d.resistanceWork(i);
+  for (std::size_t w = 0; w < d.wheelsetCount(); ++w) disc += d.discDissipation(w);
+  const double lost = E0 - kineticEnergy(train) - (d.storedEnergy() - S0);
+  const double residual = (lost - (-airgap + losses + disc + res + creep)) / lost;
+  std::printf("[figure] braking energy, 3 s from 350 km/h: kinetic lost %.1f J = regenerated %.1f + gear/coupling %.1f + discs %.1f + resistance %.1f "
+              "+ creep %.1f J; residual %.3e\n", lost, -airgap, losses, disc, res, creep, residual);
+  // Both brakes and the resistance really act (a balance of zeros cannot fail).
+  EXPECT_GT(-airgap, 0.1 * lost);
+  EXPECT_GT(disc, 0.1 * lost);
+  EXPECT_GT(res, 1e-3 * lost);
+  EXPECT_GT(creep, 0.0);
+  // Not in the balance: the suspension's and car ends' elastic energy and their damping of the
+  // brake's onset (tens of J, as in (d)) against ~2e7 J; Zhai's second-order rule on the powers
+  // and the states alike. 1e-4, the bound of (d).
+  EXPECT_LT(std::abs(residual), 1e-4);
+}
+
+// (i) Wheel-slide protection on a low-adhesion section: the emergency brake (1.1 m/s², more
+// than the contaminated rail — the contact's friction × 0.15 from 100 m on — carries) locks the
+// wheelsets without protection; with it every wheelset's disc torque is cut when its slip passes
+// the 0.4 m/s set point and ramped back below, so the slip stays near the set point.
+TEST(MultibodyBrake, SlideProtectionHoldsTheCreepNearItsSetPointOnLowAdhesion) {
+  auto runWith = [&](bool protect, double& mean_slip, double& max_slip) {
+    std::string more = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n"
+                       "  low_adhesion: [{from: 0.0, to: 10000.0, friction_scale: 0.15}]\n";
+    if (!protect) more += "  brake: {slide_protection: {enabled: false}}\n";
+    MultibodyTrain train("multibody_train", trainConfig(libraryTraction("[motor]", 30.0, more)), fixture().contact, fixture().straight, nullptr);
+    train.initialize(0.0);
+    run(train, 0.0, 1.5);
+    mean_slip = max_slip = 0;
+    int n = 0;
+    for (long k = 1500; k < 3500; ++k) {
+      train.advance(static_cast<double>(k) * 1e-3, 1e-3);
+      const MultibodyDrives& d = *train.drives();
+      for (std::size_t w = 0; w < d.wheelsetCount(); ++w) {
+        const double slip = std::abs(d.wheelset(w).slip_speed);
+        mean_slip += slip, max_slip = std::max(max_slip, slip), ++n;
+      }
+    }
+    mean_slip /= n;
+  };
+  double slip, max_slip, slip_off, max_off;
+  runWith(true, slip, max_slip);
+  runWith(false, slip_off, max_off);
+  std::printf("[figure] slide protection: mean |slip| %.3f m/s (max %.3f, set 0.4); without: mean %.3f m/s (max %.3f)\n", slip, max_slip, slip_off, max_off);
+  EXPECT_GT(slip_off, 10 * 0.4);  // unprotected: the wheelsets slide (falling friction)
+  // The cut-and-ramp law (tested for traction in (b)) cycles the slip below the set point with
+  // overshoots above it: a mean under the set point, every sample under twice it.
+  EXPECT_GT(slip, 0.0);
+  EXPECT_LT(slip, 0.4);
+  EXPECT_LT(max_slip, 2.0 * 0.4);
+}
+
+// (j) The dq induction motor under indirect FOC against the torque source on the multibody
+// train: the traction start of (a) (40 kN on one motor car) with either motor model gives the
+// same wheel-rail force. With exact machine parameters indirect FOC sets the rotor flux and the
+// torque exactly in the steady state; it is open loop in torque, though: during the notch's
+// jerk-limited rise the q current lags its reference by the current loops' 1/ω_c = 0.8 ms while
+// the slip frequency is set from the reference, so the rotor flux leaves its axis and its set
+// point, and that error decays only with the rotor's time constant τ_r = L_r/R_r = 0.82 s
+// (measured: 3.4e-4 of the torque and of the flux at 1.5 s). At 3 s, e^(−1.5/0.82) = 0.16 of it
+// is left (≈ 6e-5): 2e-4 on torque, flux and force; the lag of the notch's approach
+// (τ − 1/ω_c) × 1e-4/s ≈ 1e-6 is below that.
+TEST(MultibodyTraction, DqMotorGivesTheTorqueSourcesTractiveEffort) {
+  auto force = [&](const std::string& model, double& accel, double& torque, double& id, double& psi) {
+    std::string s = oneMotorCar(4.0e4);
+    s.replace(s.find("motor_model: torque_source"), 26, "motor_model: " + model);
+    MultibodyTrain train("multibody_train", trainConfig(s), fixture().contact, fixture().straight, nullptr);
+    train.initialize(0.0);
+    run(train, 0.0, 3.0);
+    const MultibodyDrives& d = *train.drives();
+    double f = 0;
+    for (std::size_t a = 0; a < d.axleCount(); ++a) f += d.axle(a).creep_force;
+    accel = train.frameAcceleration(), torque = d.axle(0).out.motor_torque;
+    id = d.state(0)[traction::kMountedCurrentD], psi = d.state(0)[traction::kMountedFluxD];
+    return f;
+  };
+  double a_ts, t_ts, a_dq, t_dq, id, psi, dummy;
+  const double f_ts = force("torque_source", a_ts, t_ts, dummy, dummy);
+  const double f_dq = force("induction_foc", a_dq, t_dq, id, psi);
+  const auto& m = trainConfig(oneMotorCar(4.0e4)).traction->drive.motor;
+  std::printf("[figure] dq/FOC vs torque source: creep force %.3f / %.3f N (%.2e), T_e %.4f / %.4f N m, acceleration %.6f / %.6f m/s^2; psi_r %.6f Wb = L_m i_d %.6f\n",
+              f_dq, f_ts, (f_dq - f_ts) / f_ts, t_dq, t_ts, a_dq, a_ts, psi, m.magnetizing_inductance * id);
+  EXPECT_NEAR(f_dq, f_ts, 2e-4 * f_ts);
+  EXPECT_NEAR(t_dq, t_ts, 2e-4 * t_ts);
+  EXPECT_NEAR(a_dq, a_ts, 2e-4 * a_ts);
+  // The flux loop: ψ_r at its set point and ψ_r = L_m i_sd (the d current loop holds i_sd* =
+  // ψ*/L_m), to the same decaying misalignment.
+  EXPECT_NEAR(psi, m.flux_reference, 2e-4 * m.flux_reference);
+  EXPECT_NEAR(m.magnetizing_inductance * id, psi, 2e-4 * psi);
+}
+
+namespace {
+struct SupplyCase {
+  power_supply::PowerSupplyConfig power_supply;
+  template <class V>
+  void visit(V& v) {
+    v.section("power_supply", power_supply, {"", "power supply"}, true);
+  }
+};
+}  // namespace
+
+// (k) The multibody train on the 2x25 kV network: one motor car under 80 kN at 15 km from an
+// ideal substation (one track of the library's conductors, rails earthed at the source only, the
+// feeder open: the current goes out in the contact line and back in the rails), constant-power
+// load. Each exchange the train's pantograph power P = Σ T_e ω_m η_gear / η + P_aux loads the
+// network at the pantograph's chainage, the network's voltage comes back; a traction limit
+// from 27.5 kV down to 26.5 kV (steeper than the default 19 -> 17.5 kV, so that this drop reaches
+// it) cuts the tractive effort. Checked: the voltage against the closed form
+// U = U0 − Z_loop L P / conj(U) (solved here by fixed point), the network's power against the
+// drives' own, and the torque against the limit at the voltage the train holds.
+TEST(MultibodyTraction, OnTheNetworkVoltageDropAndTheTractionLimit) {
+  SupplyCase sc;
+  io::readConfig(io::ConfigTree::parse("power_supply:\n  include: library/power_2x25kv_at.yaml\n  start: 0\n  end: 20000\n"
+                                       "  line:\n    tracks: [{offset: 0}]\n    rail_earth_conductance: 0\n"
+                                       "  substations: [{name: s, chainage: 0, ideal: true, secondary_voltage: 27500}]\n"
+                                       "  load: {model: constant_power, limitation: false}\n",
+                                       vehicle_test::sourcePath("cases/test.yaml")),
+                 sc);
+  std::string s = oneMotorCar(8.0e4,
+                              "  electrical:\n    pantographs: [{car: 0}]\n    hysteresis: 0.0\n"
+                              "    traction_limit: {voltage: [26500.0, 27500.0], factor: [0.0, 1.0]}\n");
+  s.replace(s.find("start: 100.0"), 12, "start: 15000.0");
+  MultibodyTrain train("multibody_train", trainConfig(s), fixture().contact, fixture().straight, nullptr);
+  power_supply::TractionPowerSupply ps("power_supply", sc.power_supply);
+  coupling::TrainOnPowerSupply link("train_supply", 1, train, ps, sc.power_supply, 0);
+  train.initialize(0.0);
+  ps.initialize(0.0);
+  const double h = 1e-3;
+  double p_train = 0, e_train = 0, e_net = 0, u_held = 0;
+  for (long k = 0; k < 1500; ++k) {
+    const double t = static_cast<double>(k) * h;
+    link.exchange(t);
+    p_train = train.pantographPower(0);
+    u_held = ps.pantographVoltage(0);
+    train.advance(t, h);
+    ps.advance(t, h);
+    e_train += p_train * h, e_net += ps.network().pantographs()[0].load.power * h;
+  }
+  const MultibodyDrives& d = *train.drives();
+  const auto& el = *d.config().electrical;
+  // The network solved for the power the train drew at the last exchange, at its chainage.
+  const double P = ps.network().pantographs()[0].load.power, L = ps.network().pantographs()[0].chainage / 1000.0;
+  EXPECT_EQ(P, p_train);
+  double wheel = 0;
+  for (std::size_t a = 0; a < d.axleCount(); ++a) wheel += d.axle(a).out.airgap_power * d.config().drive.gear_efficiency;
+  EXPECT_NEAR(d.pantographPower(), wheel / el.efficiency + el.auxiliary_power, 1e-12 * P);
+  const power_supply::ComplexMatrix& z = ps.network().lineImpedance();
+  const power_supply::Complex zl = (z(0, 0) + z(1, 1) - 2.0 * z(0, 1)) * L;
+  power_supply::Complex u = 27.5e3;
+  for (int it = 0; it < 100; ++it) u = 27.5e3 - zl * P / std::conj(u);
+  const double U = ps.pantographVoltage(0);
+  // The train holds the voltage of the network's solve before its last step (one exchange
+  // late); the limit read it (no hysteresis) at the step's start.
+  EXPECT_EQ(d.supplyVoltage(0), u_held);
+  const double f = el.traction_limit.at(u_held);
+  std::printf("[figure] multibody train on the network at %.2f km: P %.4g W, U %.2f V (closed form %.2f V), traction factor %.4f, "
+              "T_e %.2f N m of %.2f commanded at full notch; energy at the pantograph %.6g J, on the network %.6g J\n",
+              L, P, U, std::abs(u), f, d.axle(0).out.motor_torque, d.torqueCommand(1.0, train.frameSpeed()), e_train, e_net);
+  // Newton's tolerance on the network's voltages (2.5e-5 V, the network test's) and the fixed
+  // point's convergence (contraction |Z L P|/U² ≈ 1e-3 per iteration).
+  EXPECT_NEAR(U, std::abs(u), 1e-3);
+  EXPECT_LT(U, 27.5e3 - 200.0);  // a real drop (the check can fail)
+  EXPECT_GT(f, 0.05);
+  EXPECT_LT(f, 0.95);  // the limit acts
+  // The torque follows the limited command (torque-source lag 10 ms; the voltage one exchange
+  // old and the speed's rise over 1 ms move it by < 1e-4).
+  EXPECT_EQ(d.tractionFactor(), f);
+  EXPECT_NEAR(d.axle(0).out.motor_torque, f * d.torqueCommand(1.0, train.frameSpeed()), 2e-3 * d.axle(0).out.motor_torque);
+  // The energy the network delivered to the pantograph is the energy the train drew (the same
+  // power at every exchange).
+  EXPECT_NEAR(e_net, e_train, 1e-12 * e_train);
+}
+
+namespace {
+// Amplitude of the axle torque of axle 0 at frequency f over [from, from + window] (whole
+// periods, sampled at the macro steps), after a run-in to `from`.
+double rippleResponse(const std::string& yaml, double f, double from, double window) {
+  MultibodyTrain train("multibody_train", trainConfig(yaml), fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  run(train, 0.0, from);
+  const double h = 1e-3;
+  std::complex<double> sum = 0;
+  const long n = std::lround(window / h);
+  for (long k = 0; k < n; ++k) {
+    const double t = from + static_cast<double>(k) * h;
+    train.advance(t, h);
+    sum += train.drives()->axle(0).out.axle_torque * std::exp(std::complex<double>(0.0, -2.0 * std::numbers::pi * f * (t + h)));
+  }
+  return 2.0 * std::abs(sum) / static_cast<double>(n);
+}
+}  // namespace
+
+// (l) Torque ripple (traction_power.md §5): the averaged motor models (torque source, dq/FOC with
+// an averaged inverter) produce none, so the ripple is the §5 MBS form on the air-gap torque,
+// T_e [1 + a sin 2πft]: 2 % on the 40 kN start of (a) at 30 m/s, swept over 30–40 Hz and at
+// 100 Hz (the 4QC's DC-link beat). The multibody wheelset is one rigid body (no wheel-against-
+// wheel axle torsion, the longitudinal drive's 106 Hz mode): the torsional mode the ripple
+// excites is the drive chain's, the rotor J_m against the wheelset through the coupling k_c, c_c
+// and the gear. Two-disc closed form, the wheelset's J_w referred to the motor, J' = J_w/(i²η):
+// the axle torque per unit motor-torque ripple
+//   H = iη (K/(J_m s²)) / [1 + K/(J_m s²) + K/(J' s²)], K = k_c + c_c s,
+// natural frequency √(k_c(1/J_m + 1/J'))/2π; with the wheelset held (J' → ∞) √(k_c/J_m)/2π.
+// The wheelset is neither free nor held: its creep ties it to the rail and, through its
+// translation on the primary suspension, to the bogie, so its effective inertia lies between
+// J' and ∞ — the measured mode must lie between the two frequencies, and at 100 Hz, above it,
+// where the rotor's inertia decides (|H| of the two limits 4 % apart), the amplitude between the
+// two limits' amplitudes.
+TEST(MultibodyTraction, TorqueRippleExcitesTheDriveChainsTorsionalModeBetweenTheTwoDiscLimits) {
+  const auto& dc = trainConfig(oneMotorCar(4.0e4)).traction->drive;
+  const double r0 = fixture().contact.rollingRadius(), Jw = 76.0, a = 0.02;
+  const double i = dc.gear_ratio, eta = dc.gear_efficiency, Jm = dc.rotor_inertia, kc = dc.coupling_stiffness, cc = dc.coupling_damping;
+  const double Te = 4.0e4 / 4 * r0 / (i * eta), Jp = Jw / (i * i * eta);
+  auto yaml = [&](double f) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "  torque_ripple: [{frequency: %.17g, amplitude: %.17g}]\n", f, a);
+    return oneMotorCar(4.0e4, buf);
+  };
+  auto closed = [&](double f, bool held) {
+    const std::complex<double> s(0.0, 2.0 * std::numbers::pi * f), K = kc + cc * s;
+    const std::complex<double> wheel = held ? 0.0 : K / (Jp * s * s);
+    return std::abs(i * eta * (K / (Jm * s * s)) / (1.0 + K / (Jm * s * s) + wheel)) * a * Te;
+  };
+  const double f_free = std::sqrt(kc * (1 / Jm + 1 / Jp)) / (2 * std::numbers::pi), f_held = std::sqrt(kc / Jm) / (2 * std::numbers::pi);
+  double f_peak = 0, peak = 0;
+  for (double f = 30.0; f <= 40.0; f += 1.0) {
+    const double amp = rippleResponse(yaml(f), f, 1.0, 1.0);
+    std::printf("  %.0f Hz: axle-torque ripple %.1f N m\n", f, amp);
+    if (amp > peak) peak = amp, f_peak = f;
+  }
+  const double a100 = rippleResponse(yaml(100.0), 100.0, 1.0, 0.5);
+  std::printf("[figure] torque ripple 2 %% of T_e = %.1f N m (axle %.1f N m): axle-torque response peak %.1f N m at %.0f Hz (1 Hz grid); two-disc "
+              "limits: free %.2f Hz, wheelset held %.2f Hz; at 100 Hz %.2f N m (limits: held %.2f, free %.2f N m)\n",
+              Te, a * Te * i * eta, peak, f_peak, f_free, f_held, a100, closed(100.0, true), closed(100.0, false));
+  // The peak on the 1 Hz grid (±0.5 Hz) between the limits; at 100 Hz between the limits'
+  // amplitudes, 1 % margin for the ripple's harmonics through the creep law's curvature.
+  EXPECT_GE(f_peak, f_held - 0.5);
+  EXPECT_LE(f_peak, f_free + 0.5);
+  EXPECT_GT(peak, 3.0 * a * Te * i * eta);  // a resonance: amplified, lightly damped by c_c and the creep
+  EXPECT_GE(a100, 0.99 * closed(100.0, true));
+  EXPECT_LE(a100, 1.01 * closed(100.0, false));
 }

@@ -1,4 +1,4 @@
-# expect: multibody_traction_braking_notch.yaml:16:13: multibody_train.traction.driver: the multibody train's driver takes traction notches (>= 0, modes notch_time or notch_chainage): braking and the target-speed controller are not modelled here
+# expect: multibody_traction_ripple_amplitude.yaml:17:51: multibody_train.traction.torque_ripple[0].amplitude: must be in [0, 1], got 1.5
 case:
   name: broken
 simulation:
@@ -14,6 +14,7 @@ multibody_train:
     car_types: [{name: motor, kind: motor, motored_axles: 4}]
     tractive_effort: {pieces: [{a: 1.0e5}]}
     driver: {at: [0.0, 5.0], notch: [1.0, -0.5]}
+    torque_ripple: [{frequency: 100.0, amplitude: 1.5}]
 wheel_rail:
   wheel_profile: ../../../cases/library/profiles/MBench_S1002_v3.prw
   rail_profile: ../../../cases/library/profiles/MBench_UIC60_v3.prr
