@@ -20,7 +20,7 @@ line:
   alignment:
     rail_distance: 1.5
     elements:
-      - {type: straight, length: 6000.0}
+      - {type: straight, length: 7000.0}
   irregularity:
     spectrum: chinese_hsr
     seed: 2026
@@ -28,7 +28,7 @@ line:
     wavelength_max: 120.0
     spacing: 0.25
     start: 0.0
-    length: 5000.0
+    length: 6500.0
 multibody_train:
   include: ../library/train_crh380a_multibody.yaml
   formation: [trailer, motor, motor, motor, motor, motor, motor, trailer]

@@ -196,7 +196,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
   std::size_t rows = 1;
   for (const auto& car : cars_) rows = std::max(rows, vehicle::carSeriesRowSize(car->model()));
   const std::size_t pantographs = c.traction && c.traction->electrical ? c.traction->electrical->pantographs.size() : 0;
-  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->axleCount() : std::size_t{0}, pantographs}), 0.0);
+  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->wheelsetCount() : std::size_t{0}, pantographs}), 0.0);
   if (c.scheme == MultibodyScheme::kMonolithic) {
     whole_ = std::make_unique<WholeTrainSystem>(*this);
     OdeSettings o;
@@ -592,14 +592,21 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
     s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy, "
                                                  "disc brakes' dissipation, work against the Davis resistance",
                             {"airgap", "losses", "wheel_work", "creep_dissipation", "stored", "disc_brakes", "resistance"}});
+    std::vector<std::string> wheelsets;
+    for (std::size_t w = 0; w < drives_->wheelsetCount(); ++w)
+      wheelsets.push_back("car_" + std::to_string(drives_->wheelset(w).car + 1) + "_wheelset_" + std::to_string(drives_->wheelset(w).wheelset + 1));
+    s.disc_torque = out.declare({q + "disc_torque", "N*m", "Disc brake torque on each wheelset (its reaction on the bogie frame)", wheelsets});
+    s.slide_factor = out.declare({q + "slide_factor", "-", "Wheel-slide protection's factor on each wheelset's disc torque", wheelsets});
+    s.wheelset_slip = out.declare({q + "wheelset_slip", "m/s", "Each wheelset's circumferential speed minus its speed over the rail", wheelsets});
     s.brake = out.declare({q + "brake", "N", "Train totals: pneumatic demand after the brake cylinders' lag, electric brake commanded, disc brake force at the rail (sum of T_b/r0), Davis resistance",
                            {"pneumatic_demand", "electric_command", "disc_force", "resistance"}});
     if (drives_->config().electrical.has_value()) {
       std::vector<std::string> pans;
-      for (std::size_t k = 0; k < drives_->pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
+      for (std::size_t k = 0; k < pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
       s.supply = out.declare({q + "supply", "SI", "Pantograph power of the train (W), DC-link voltage (V), factor on the torque command (-)",
                               {"pantograph_power", "dc_voltage", "traction_factor"}});
-      s.current = out.declare({q + "pantograph_current", "A", "Current through each pantograph (RMS at the nominal voltage; 0 without contact)", pans});
+      s.current = out.declare({q + "pantograph_current", "A", "Current through each pantograph (RMS at its held voltage; 0 without contact)", pans});
+      s.voltage = out.declare({q + "pantograph_voltage", "V", "Voltage each pantograph holds (RMS: the network's last solve, else the nominal voltage)", pans});
       s.contact_loss = out.declare({q + "contact_loss", "%", "Share of the time since the start each pantograph has been without contact (EN 50317-like percentage of loss)", pans});
     }
   }
@@ -644,6 +651,14 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
     const double r0 = cars_.front()->model().contact().rollingRadius();
     const double b[4] = {d.pneumaticForce(), d.electricBrakeCommand(), disc / r0, d.resistanceForce()};
     out.record(traction_series_.brake, std::span<const double>(b, 4));
+    const std::size_t nw = d.wheelsetCount();
+    auto wput = [&](int series, auto value) {
+      for (std::size_t w = 0; w < nw; ++w) row_[w] = value(w);
+      out.record(series, std::span<const double>(row_.data(), nw));
+    };
+    wput(traction_series_.disc_torque, [&](std::size_t w) { return d.wheelset(w).disc_torque; });
+    wput(traction_series_.slide_factor, [&](std::size_t w) { return d.slideFactor(w); });
+    wput(traction_series_.wheelset_slip, [&](std::size_t w) { return d.wheelset(w).slip_speed; });
     if (drives_->config().electrical.has_value()) {
       const double r[3] = {d.pantographPower(), d.dcVoltage(), d.tractionFactor()};
       out.record(traction_series_.supply, std::span<const double>(r, 3));
@@ -651,6 +666,8 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
       const double elapsed = t_ - t0_;
       for (std::size_t k = 0; k < np; ++k) row_[k] = d.pantographCurrent(k);
       out.record(traction_series_.current, std::span<const double>(row_.data(), np));
+      for (std::size_t k = 0; k < np; ++k) row_[k] = d.supplyVoltage(k);
+      out.record(traction_series_.voltage, std::span<const double>(row_.data(), np));
       for (std::size_t k = 0; k < np; ++k) row_[k] = elapsed > 0.0 ? 100.0 * d.contactLossTime(k) / elapsed : 0.0;
       out.record(traction_series_.contact_loss, std::span<const double>(row_.data(), np));
     }

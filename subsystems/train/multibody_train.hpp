@@ -266,7 +266,7 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   int frame_series_ = -1;
   struct TractionSeries {
     int motor_torque = -1, axle_torque = -1, reference = -1, slip_factor = -1, slip_speed = -1, creep_force = -1, motor_speed = -1, energy = -1;
-    int supply = -1, current = -1, contact_loss = -1, reaction = -1, brake = -1;
+    int supply = -1, current = -1, contact_loss = -1, reaction = -1, brake = -1, disc_torque = -1, slide_factor = -1, wheelset_slip = -1, voltage = -1;
   } traction_series_;
   std::vector<std::unique_ptr<vehicle::CarModel>> models_;  // one per car type (+ the held car's)
   std::vector<std::unique_ptr<vehicle::Car>> cars_;

@@ -501,8 +501,8 @@ TEST(MultibodyBrake, EmergencyBrakeFrom350AgainstTheLongitudinalTrain) {
     worst = std::max(worst, std::abs(a_mb - a_lt) / a_lt);
   }
   std::printf("[figure] emergency brake 350 -> 90 km/h in %.0f s: distance multibody %.2f m, longitudinal %.2f m (%.2e); worst 1-s deceleration "
-              "difference %.2e; mean deceleration %.4f / %.4f m/s^2; motor car's disc force %.1f N, resistance %.1f N\n",
-              t, d_mb, d_lt, (d_mb - d_lt) / d_lt, worst, (v0 - v_end) / (t), (v0 - v_end) / (t), mb.drives()->pneumaticForce(), mb.drives()->resistanceForce());
+              "difference %.2e; at the end: pneumatic demand %.1f N, resistance %.1f N, speeds %.4f / %.4f m/s\n",
+              t, d_mb, d_lt, (d_mb - d_lt) / d_lt, worst, mb.drives()->pneumaticForce(), mb.drives()->resistanceForce(), v_mb.back(), v_lt.back());
   // The same forces on the same masses: what is left are the multibody cars' suspension and
   // car-end transients (the brake's onset sets the carbodies pitching on their air springs,
   // ~1 Hz, lightly damped; over 1 s windows they shift the mean deceleration by up to ~1e-3)
