@@ -773,3 +773,39 @@ TEST(MultibodyTraction, TorqueRippleExcitesTheDriveChainsTorsionalModeBetweenThe
   EXPECT_GE(a100, 0.99 * closed(100.0, true));
   EXPECT_LE(a100, 1.01 * closed(100.0, false));
 }
+
+// (e') The same with the brakes: the library's blended service brake from 0.1 s and the
+// emergency brake from 0.25 s on three cars (P = 2), a low-adhesion patch where the slide
+// protection acts, the Davis resistance: the brake cylinders' state, the slide-protection
+// factors and their Zhai history, the resistance and the energy integrals are in the checkpoint.
+TEST(MultibodyBrake, RestartAndThreadsGiveBitwiseTheSameResultsWhileBraking) {
+  const MultibodyTrainConfig c = trainConfig(
+      libraryTraction("[motor, trailer, motor]\npartitions: 2", 40.0,
+                      "  driver: {mode: notch_time, at: [0.0, 0.1], notch: [0.0, -1.0], jerk_limit: 5.0, emergency_time: 0.25}\n"
+                      "  low_adhesion: [{from: 101.0, to: 115.0, friction_scale: 0.05}]\n"));
+  auto archive = [&](int threads, double split, double& min_factor) {
+    omp_set_num_threads(threads);
+    MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+    train.initialize(0.0);
+    run(train, 0.0, split);
+    StateArchive mid;
+    train.saveState(mid);
+    MultibodyTrain again("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+    again.initialize(0.0);
+    again.loadState(mid);
+    run(again, split, 0.6);
+    min_factor = 1;
+    for (std::size_t w = 0; w < again.drives()->wheelsetCount(); ++w) min_factor = std::min(min_factor, again.drives()->slideFactor(w));
+    StateArchive end;
+    again.saveState(end);
+    return end;
+  };
+  double k1, k2, k3;
+  const StateArchive one = archive(1, 0.6, k1), two = archive(2, 0.6, k2), restarted = archive(1, 0.3, k3);
+  omp_set_num_threads(1);
+  EXPECT_LT(k1, 1.0);  // the slide protection acted (the check exercises its state)
+  EXPECT_TRUE(one == two);
+  EXPECT_TRUE(one == restarted);
+  for (const auto& [key, values] : one.allReals())
+    if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
+}
