@@ -64,8 +64,9 @@ MultibodyDrives::MultibodyDrives(const MultibodyTractionConfig& config, const st
   resistance_force_.assign(cars_.size(), 0.0);
   resistance_power_.assign(cars_.size(), 0.0);
   r0_ = cars_.front()->model().contact().rollingRadius();
-  // Jerk limit as a rate of the notch: one notch is F_max(0)/M of acceleration (as the longitudinal train).
-  notch_rate_ = config_.driver.jerk_limit / (config_.tractive_effort.at(0.0) / total_mass);
+  // Jerk limit as a rate of the notch: one notch is F_max(0)/M of acceleration (traction) or the
+  // service deceleration (braking); the larger gives the slower rate (the longitudinal train's rule).
+  notch_rate_ = config_.driver.jerk_limit / std::max(config_.tractive_effort.at(0.0) / total_mass, config_.brake.service_deceleration);
   const std::size_t n = axles_.size() * traction::kMountedStride, ne = resistanceIndex(cars_.size());
   y_.assign(n, 0.0), dy_ = dy_prev_ = y_;
   e_.assign(ne, 0.0), de_ = de_prev_ = e_;
