@@ -611,7 +611,7 @@ TEST(MultibodyTraction, DqMotorGivesTheTorqueSourcesTractiveEffort) {
   double a_ts, t_ts, a_dq, t_dq, id, psi, dummy;
   const double f_ts = force("torque_source", a_ts, t_ts, dummy, dummy);
   const double f_dq = force("induction_foc", a_dq, t_dq, id, psi);
-  const auto& m = trainConfig(oneMotorCar(4.0e4)).traction->drive.motor;
+  const traction::InductionMotorParameters m = trainConfig(oneMotorCar(4.0e4)).traction->drive.motor;  // a copy: the config is a temporary
   std::printf("[figure] dq/FOC vs torque source: creep force %.3f / %.3f N (%.2e), T_e %.4f / %.4f N m, acceleration %.6f / %.6f m/s^2; psi_r %.6f Wb = L_m i_d %.6f\n",
               f_dq, f_ts, (f_dq - f_ts) / f_ts, t_dq, t_ts, a_dq, a_ts, psi, m.magnetizing_inductance * id);
   EXPECT_NEAR(f_dq, f_ts, 2e-4 * f_ts);
@@ -740,7 +740,7 @@ double rippleResponse(const std::string& yaml, double f, double from, double win
 // where the rotor's inertia decides (|H| of the two limits 4 % apart), the amplitude between the
 // two limits' amplitudes.
 TEST(MultibodyTraction, TorqueRippleExcitesTheDriveChainsTorsionalModeBetweenTheTwoDiscLimits) {
-  const auto& dc = trainConfig(oneMotorCar(4.0e4)).traction->drive;
+  const traction::DriveConfig dc = trainConfig(oneMotorCar(4.0e4)).traction->drive;  // a copy: the config is a temporary
   const double r0 = fixture().contact.rollingRadius(), Jw = 76.0, a = 0.02;
   const double i = dc.gear_ratio, eta = dc.gear_efficiency, Jm = dc.rotor_inertia, kc = dc.coupling_stiffness, cc = dc.coupling_damping;
   const double Te = 4.0e4 / 4 * r0 / (i * eta), Jp = Jw / (i * i * eta);
