@@ -196,7 +196,7 @@ MultibodyTrain::MultibodyTrain(std::string name, const MultibodyTrainConfig& con
   std::size_t rows = 1;
   for (const auto& car : cars_) rows = std::max(rows, vehicle::carSeriesRowSize(car->model()));
   const std::size_t pantographs = c.traction && c.traction->electrical ? c.traction->electrical->pantographs.size() : 0;
-  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->axleCount() : std::size_t{0}, pantographs}), 0.0);
+  row_.assign(std::max({rows, ends_.size(), drives_ ? drives_->wheelsetCount() : std::size_t{0}, pantographs}), 0.0);
   if (c.scheme == MultibodyScheme::kMonolithic) {
     whole_ = std::make_unique<WholeTrainSystem>(*this);
     OdeSettings o;
@@ -330,6 +330,7 @@ void MultibodyTrain::applyEndLoads(std::size_t i, double t, const CarEndState* f
   l.fill(0.0);
   for (const ForceProgramme& f : config_.forces)
     if (f.car == static_cast<int>(i)) l[0] += f.at(t);
+  if (drives_) l[0] += drives_->carbodyForce(i);  // Davis resistance
   if (front_end)
     for (std::size_t k = 0; k < 6; ++k) l[k] += front_end->rear[k];
   if (rear_end)
@@ -453,6 +454,15 @@ void MultibodyTrain::partitionStep(int g, double t_new, double tau, bool first) 
   }
 }
 
+std::size_t MultibodyTrain::pantographCount() const {
+  return config_.traction && config_.traction->electrical ? config_.traction->electrical->pantographs.size() : 0;
+}
+
+double MultibodyTrain::pantographChainage(std::size_t k) const {
+  const traction::PantographPlace& p = config_.traction->electrical->pantographs.at(k);
+  return cars_[static_cast<std::size_t>(p.car)]->chainageAt(t_) + p.offset;
+}
+
 double MultibodyTrain::relativeForce() const {
   const double r0 = cars_.front()->model().contact().rollingRadius();
   double f = 0;
@@ -497,13 +507,13 @@ void MultibodyTrain::updateFrameMotion(double t, double h) {
   const double V = cars_.front()->speedAt(t);
   for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, frame_acceleration_);
   if (drives_) {
-    const traction::DriverConfig& d = drives_->config().driver;
-    const double target = d.programme(d.mode == traction::DriverMode::kNotchChainage ? cars_.front()->chainageAt(t) : t);
+    const double target = drives_->notchTarget(t, cars_.front()->chainageAt(t), V);
     // The longitudinal train's applied-notch law (rate-limited first-order approach), one
-    // explicit step per macro step; the torque command is held over the step.
+    // explicit step per macro step; the torque command and the brakes' demand are held over the step.
     const double step = std::clamp((target - notch_) / 0.1, -drives_->notchRate(), drives_->notchRate()) * h;
     notch_ = std::abs(step) < std::abs(target - notch_) ? notch_ + step : target;
-    torque_command_ = drives_->torqueCommand(notch_, V) * drives_->updateSupply(t, h);
+    drives_->updateSupply(t, h);
+    torque_command_ = drives_->command(t, h, notch_, V);
   }
 }
 
@@ -579,14 +589,24 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
     s.slip_speed = out.declare({q + "slip_speed", "m/s", "Wheelset circumferential speed minus its speed over the rail", axles});
     s.creep_force = out.declare({q + "creep_force", "N", "Longitudinal creep force of the wheelset's two wheels (contact model)", axles});
     s.motor_speed = out.declare({q + "motor_speed", "rad/s", "Motor speed", axles});
-    s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy",
-                            {"airgap", "losses", "wheel_work", "creep_dissipation", "stored"}});
+    s.energy = out.declare({q + "energy", "J", "Train totals: air-gap work, gear and coupling losses, drive work on wheelsets and bogies, creep dissipation of all wheels, drives' stored energy, "
+                                                 "disc brakes' dissipation, work against the Davis resistance",
+                            {"airgap", "losses", "wheel_work", "creep_dissipation", "stored", "disc_brakes", "resistance"}});
+    std::vector<std::string> wheelsets;
+    for (std::size_t w = 0; w < drives_->wheelsetCount(); ++w)
+      wheelsets.push_back("car_" + std::to_string(drives_->wheelset(w).car + 1) + "_wheelset_" + std::to_string(drives_->wheelset(w).wheelset + 1));
+    s.disc_torque = out.declare({q + "disc_torque", "N*m", "Disc brake torque on each wheelset (its reaction on the bogie frame)", wheelsets});
+    s.slide_factor = out.declare({q + "slide_factor", "-", "Wheel-slide protection's factor on each wheelset's disc torque", wheelsets});
+    s.wheelset_slip = out.declare({q + "wheelset_slip", "m/s", "Each wheelset's circumferential speed minus its speed over the rail", wheelsets});
+    s.brake = out.declare({q + "brake", "N", "Train totals: pneumatic demand after the brake cylinders' lag, electric brake commanded, disc brake force at the rail (sum of T_b/r0), Davis resistance",
+                           {"pneumatic_demand", "electric_command", "disc_force", "resistance"}});
     if (drives_->config().electrical.has_value()) {
       std::vector<std::string> pans;
-      for (std::size_t k = 0; k < drives_->pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
+      for (std::size_t k = 0; k < pantographCount(); ++k) pans.push_back("pantograph_" + std::to_string(k + 1));
       s.supply = out.declare({q + "supply", "SI", "Pantograph power of the train (W), DC-link voltage (V), factor on the torque command (-)",
                               {"pantograph_power", "dc_voltage", "traction_factor"}});
-      s.current = out.declare({q + "pantograph_current", "A", "Current through each pantograph (RMS at the nominal voltage; 0 without contact)", pans});
+      s.current = out.declare({q + "pantograph_current", "A", "Current through each pantograph (RMS at its held voltage; 0 without contact)", pans});
+      s.voltage = out.declare({q + "pantograph_voltage", "V", "Voltage each pantograph holds (RMS: the network's last solve, else the nominal voltage)", pans});
       s.contact_loss = out.declare({q + "contact_loss", "%", "Share of the time since the start each pantograph has been without contact (EN 50317-like percentage of loss)", pans});
     }
   }
@@ -621,11 +641,24 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
     put(traction_series_.slip_speed, [&](std::size_t a) { return d.axle(a).slip_speed; });
     put(traction_series_.creep_force, [&](std::size_t a) { return d.axle(a).creep_force; });
     put(traction_series_.motor_speed, [&](std::size_t a) { return d.state(a)[traction::kMountedMotorSpeed]; });
-    double e[5] = {0, 0, 0, 0, d.storedEnergy()};
+    double e[7] = {0, 0, 0, 0, d.storedEnergy(), 0, 0};
     for (std::size_t a = 0; a < na; ++a)
       e[0] += d.energy(a, MultibodyDrives::kAirgap), e[1] += d.energy(a, MultibodyDrives::kLosses), e[2] += d.energy(a, MultibodyDrives::kWheelWork);
-    for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i);
-    out.record(traction_series_.energy, std::span<const double>(e, 5));
+    for (std::size_t i = 0; i < cars_.size(); ++i) e[3] += d.creepDissipation(i), e[6] += d.resistanceWork(i);
+    double disc = 0;
+    for (std::size_t w = 0; w < d.wheelsetCount(); ++w) e[5] += d.discDissipation(w), disc += d.wheelset(w).disc_torque;
+    out.record(traction_series_.energy, std::span<const double>(e, 7));
+    const double r0 = cars_.front()->model().contact().rollingRadius();
+    const double b[4] = {d.pneumaticForce(), d.electricBrakeCommand(), disc / r0, d.resistanceForce()};
+    out.record(traction_series_.brake, std::span<const double>(b, 4));
+    const std::size_t nw = d.wheelsetCount();
+    auto wput = [&](int series, auto value) {
+      for (std::size_t w = 0; w < nw; ++w) row_[w] = value(w);
+      out.record(series, std::span<const double>(row_.data(), nw));
+    };
+    wput(traction_series_.disc_torque, [&](std::size_t w) { return d.wheelset(w).disc_torque; });
+    wput(traction_series_.slide_factor, [&](std::size_t w) { return d.slideFactor(w); });
+    wput(traction_series_.wheelset_slip, [&](std::size_t w) { return d.wheelset(w).slip_speed; });
     if (drives_->config().electrical.has_value()) {
       const double r[3] = {d.pantographPower(), d.dcVoltage(), d.tractionFactor()};
       out.record(traction_series_.supply, std::span<const double>(r, 3));
@@ -633,6 +666,8 @@ void MultibodyTrain::recordOutputs(OutputRecorder& out) {
       const double elapsed = t_ - t0_;
       for (std::size_t k = 0; k < np; ++k) row_[k] = d.pantographCurrent(k);
       out.record(traction_series_.current, std::span<const double>(row_.data(), np));
+      for (std::size_t k = 0; k < np; ++k) row_[k] = d.supplyVoltage(k);
+      out.record(traction_series_.voltage, std::span<const double>(row_.data(), np));
       for (std::size_t k = 0; k < np; ++k) row_[k] = elapsed > 0.0 ? 100.0 * d.contactLossTime(k) / elapsed : 0.0;
       out.record(traction_series_.contact_loss, std::span<const double>(row_.data(), np));
     }
