@@ -199,11 +199,11 @@ TEST(TrainTrack, StaticStartHasNoStartTransient) {
   EXPECT_LT(10 * d_pre, d_cold);
 }
 
-// Rigid-track limit: with rails, pads, mortar, slabs, base plates and subgrade 1000 times
-// stiffer the track deflects ≈ 1 µm, so the same cars on the same irregular line must give the rigid-track
-// run's wheel forces and carbody accelerations. The bound: 2 % of their peaks.
-TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
-  const std::vector<std::string> stiff = {
+// The ×1000 track of the rigid-track limit (below): rails, pads, mortar, slabs, base plates and
+// subgrade 1000 times stiffer.
+namespace {
+std::vector<std::string> thousandfoldStiffTrack() {
+  return {
       "track.rail.section.youngs_modulus=2.059e14",          "track.rail.section.shear_modulus=7.9e13",
       "track.rail.fasteners.vertical_stiffness=6.0e10",      "track.rail.fasteners.lateral_stiffness=1.5e10",
       "track.slab.mortar.vertical_stiffness=9.0e11",         "track.slab.mortar.horizontal_stiffness=1.0e11",
@@ -216,6 +216,14 @@ TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
       // the rails' step (its contraction argument needs the seat's dynamics resolved, ω H_s < 1;
       // subsystems/track README), else the seats' unresolved response grows.
       "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4"};
+}
+}  // namespace
+
+// Rigid-track limit: with rails, pads, mortar, slabs, base plates and subgrade 1000 times
+// stiffer the track deflects ≈ 1 µm, so the same cars on the same irregular line must give the rigid-track
+// run's wheel forces and carbody accelerations. The bound: 2 % of their peaks.
+TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
+  const std::vector<std::string> stiff = thousandfoldStiffTrack();
   const Peaks flex = run(stiff);
   // The same case without its track section: the cars on rigid rails.
   const Peaks rigid = run({}, false);
@@ -237,16 +245,8 @@ TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
 // (0.78 per step, scripts/rail_seat_exchange_stability.py). It must run through and meet the
 // issue's rigid-limit bounds (2 % of the peaks, as above).
 TEST(TrainTrack, VeryStiffTrackWithTheSecantExchangeReproducesTheRigidTrack) {
-  const std::vector<std::string> stiff = {
-      "track.rail.section.youngs_modulus=2.059e14",          "track.rail.section.shear_modulus=7.9e13",
-      "track.rail.fasteners.vertical_stiffness=6.0e10",      "track.rail.fasteners.lateral_stiffness=1.5e10",
-      "track.slab.mortar.vertical_stiffness=9.0e11",         "track.slab.mortar.horizontal_stiffness=1.0e11",
-      "track.slab.youngs_modulus=3.9e13",                    "track.embankment.base_youngs_modulus=3.0e13",
-      "track.embankment.subgrade_stiffness=6.0e10",          "track.embankment.subgrade_horizontal_stiffness=2.6e9",
-      "track.rail.modes.max_frequency_vertical=63246",       "track.rail.modes.max_frequency_lateral=31623",
-      "track.rail.modes.max_frequency_torsion=31623",
-      "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4",
-      "track.rail_seat_exchange=secant"};
+  std::vector<std::string> stiff = thousandfoldStiffTrack();
+  stiff.push_back("track.rail_seat_exchange=secant");
   const Peaks flex = run(stiff);
   const Peaks rigid = run({}, false);
   std::printf("[figure] rigid limit, secant exchange: wheel dyn %.1f / %.1f N, lateral %.1f / %.1f N, carbody %.4f / %.4f m/s^2, slab %.3e m\n",
