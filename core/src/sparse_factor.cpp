@@ -181,10 +181,8 @@ bool isSymmetric(const SparseMatrix& A, double tol) {
   // sliding-window shift on matrices of ~1e5 entries. Same test as max|A − Aᵀ| ≤ tol·max|A|.
   const double scale = A.nonZeros() ? Eigen::Map<const Vector>(A.valuePtr(), A.nonZeros()).cwiseAbs().maxCoeff() : 0.0;
   const double bound = tol * scale;
-  if (!A.isCompressed()) {
-    const SparseMatrix D = A - SparseMatrix(A.transpose());
-    return D.nonZeros() == 0 || Eigen::Map<const Vector>(D.valuePtr(), D.nonZeros()).cwiseAbs().maxCoeff() <= bound;
-  }
+  // Its callers (the structural integrator) take compressed matrices only.
+  if (!A.isCompressed()) throw std::invalid_argument("isSymmetric: the matrix must be compressed");
   const auto* outer = A.outerIndexPtr();
   const auto* inner = A.innerIndexPtr();
   const double* value = A.valuePtr();

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -57,6 +58,26 @@ void run(MultibodyTrain& train, double from, double to, double h = 1e-3) {
   for (long k = std::lround(from / h); k < std::lround(to / h); ++k) train.advance(static_cast<double>(k) * h, h);
 }
 
+
+// The restart check's run on `threads` threads: from 0 to `split`, a checkpoint, a new train
+// restarted from it to `end`; the end state. `at_end` sees the restarted train at `end`.
+StateArchive runAcrossARestart(const MultibodyTrainConfig& c, int threads, double split, double end,
+                               const std::function<void(const MultibodyTrain&)>& at_end = {}) {
+  omp_set_num_threads(threads);
+  MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  run(train, 0.0, split);
+  StateArchive mid;
+  train.saveState(mid);
+  MultibodyTrain again("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  again.initialize(0.0);
+  again.loadState(mid);
+  run(again, split, end);
+  if (at_end) at_end(again);
+  StateArchive out;
+  again.saveState(out);
+  return out;
+}
 }  // namespace
 
 // (a) A torque below adhesion: 40 kN on one 53 t car (0.077 of its weight, under Polach dry's
@@ -333,22 +354,8 @@ TEST(MultibodyTraction, RestartAndThreadsGiveBitwiseTheSameResults) {
   std::string s = oneMotorCar(6.0e4, "  low_adhesion: [{from: 105.0, to: 110.0, friction_scale: 0.3}]\n");
   s.replace(s.find("formation: [motor]"), 18, "formation: [motor, trailer, motor]\npartitions: 2");
   const MultibodyTrainConfig c = trainConfig(s);
-  auto archive = [&](int threads, double split) {
-    omp_set_num_threads(threads);
-    MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
-    train.initialize(0.0);
-    run(train, 0.0, split);
-    StateArchive mid;
-    train.saveState(mid);
-    MultibodyTrain again("multibody_train", c, fixture().contact, fixture().straight, nullptr);
-    again.initialize(0.0);
-    again.loadState(mid);
-    run(again, split, 0.4);
-    StateArchive end;
-    again.saveState(end);
-    return end;
-  };
-  const StateArchive one = archive(1, 0.4), two = archive(2, 0.4), restarted = archive(1, 0.2);
+  const StateArchive one = runAcrossARestart(c, 1, 0.4, 0.4), two = runAcrossARestart(c, 2, 0.4, 0.4),
+                     restarted = runAcrossARestart(c, 1, 0.2, 0.4);
   omp_set_num_threads(1);
   EXPECT_TRUE(one == two);
   EXPECT_TRUE(one == restarted);
@@ -783,25 +790,15 @@ TEST(MultibodyBrake, RestartAndThreadsGiveBitwiseTheSameResultsWhileBraking) {
       libraryTraction("[motor, trailer, motor]\npartitions: 2", 40.0,
                       "  driver: {mode: notch_time, at: [0.0, 0.1], notch: [0.0, -1.0], jerk_limit: 5.0, emergency_time: 0.25}\n"
                       "  low_adhesion: [{from: 101.0, to: 115.0, friction_scale: 0.05}]\n"));
-  auto archive = [&](int threads, double split, double& min_factor) {
-    omp_set_num_threads(threads);
-    MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
-    train.initialize(0.0);
-    run(train, 0.0, split);
-    StateArchive mid;
-    train.saveState(mid);
-    MultibodyTrain again("multibody_train", c, fixture().contact, fixture().straight, nullptr);
-    again.initialize(0.0);
-    again.loadState(mid);
-    run(again, split, 0.6);
-    min_factor = 1;
-    for (std::size_t w = 0; w < again.drives()->wheelsetCount(); ++w) min_factor = std::min(min_factor, again.drives()->slideFactor(w));
-    StateArchive end;
-    again.saveState(end);
-    return end;
+  auto minSlideFactor = [](double& k) {
+    return [&k](const MultibodyTrain& t) {
+      k = 1;
+      for (std::size_t w = 0; w < t.drives()->wheelsetCount(); ++w) k = std::min(k, t.drives()->slideFactor(w));
+    };
   };
   double k1, k2, k3;
-  const StateArchive one = archive(1, 0.6, k1), two = archive(2, 0.6, k2), restarted = archive(1, 0.3, k3);
+  const StateArchive one = runAcrossARestart(c, 1, 0.6, 0.6, minSlideFactor(k1)), two = runAcrossARestart(c, 2, 0.6, 0.6, minSlideFactor(k2)),
+                     restarted = runAcrossARestart(c, 1, 0.3, 0.6, minSlideFactor(k3));
   omp_set_num_threads(1);
   EXPECT_LT(k1, 1.0);  // the slide protection acted (the check exercises its state)
   EXPECT_TRUE(one == two);

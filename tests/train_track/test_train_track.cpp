@@ -217,6 +217,19 @@ std::vector<std::string> thousandfoldStiffTrack() {
       // subsystems/track README), else the seats' unresolved response grows.
       "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4"};
 }
+
+// The rigid-track limit: peak wheel force, its dynamic part and the carbody acceleration
+// within 2 % of the rigid-track run's peaks, and the whole history of wheel 0 of car 0 within 2 %
+// of its peak at every step, not only the peak.
+void expectTheRigidTrackLimit(const Peaks& flex, const Peaks& rigid) {
+  EXPECT_NEAR(flex.wheel_max, rigid.wheel_max, 0.02 * rigid.wheel_max);
+  EXPECT_NEAR(flex.wheel_dynamic, rigid.wheel_dynamic, 0.02 * rigid.wheel_max);
+  EXPECT_NEAR(flex.carbody_acc, rigid.carbody_acc, 0.02 * rigid.carbody_acc);
+  ASSERT_EQ(flex.wheel_series.size(), rigid.wheel_series.size());
+  double diff = 0;
+  for (std::size_t i = 0; i < flex.wheel_series.size(); ++i) diff = std::max(diff, std::abs(flex.wheel_series[i] - rigid.wheel_series[i]));
+  EXPECT_LT(diff, 0.02 * rigid.wheel_max);
+}
 }  // namespace
 
 // Rigid-track limit: with rails, pads, mortar, slabs, base plates and subgrade 1000 times
@@ -229,14 +242,7 @@ TEST(TrainTrack, VeryStiffTrackReproducesTheRigidTrack) {
   const Peaks rigid = run({}, false);
   std::printf("rigid limit: wheel dyn %.1f / %.1f N, lateral %.1f / %.1f N, carbody %.4f / %.4f m/s^2\n", flex.wheel_dynamic,
               rigid.wheel_dynamic, flex.lateral, rigid.lateral, flex.carbody_acc, rigid.carbody_acc);
-  EXPECT_NEAR(flex.wheel_max, rigid.wheel_max, 0.02 * rigid.wheel_max);
-  EXPECT_NEAR(flex.wheel_dynamic, rigid.wheel_dynamic, 0.02 * rigid.wheel_max);
-  EXPECT_NEAR(flex.carbody_acc, rigid.carbody_acc, 0.02 * rigid.carbody_acc);
-  // The whole history, not only the peak: wheel 0 of car 0 within 2 % of the peak at every step.
-  ASSERT_EQ(flex.wheel_series.size(), rigid.wheel_series.size());
-  double diff = 0;
-  for (std::size_t i = 0; i < flex.wheel_series.size(); ++i) diff = std::max(diff, std::abs(flex.wheel_series[i] - rigid.wheel_series[i]));
-  EXPECT_LT(diff, 0.02 * rigid.wheel_max);
+  expectTheRigidTrackLimit(flex, rigid);
 }
 
 // The same rigid-track limit with the secant rails–structure exchange (coupling/track/README.md):
@@ -251,13 +257,7 @@ TEST(TrainTrack, VeryStiffTrackWithTheSecantExchangeReproducesTheRigidTrack) {
   const Peaks rigid = run({}, false);
   std::printf("[figure] rigid limit, secant exchange: wheel dyn %.1f / %.1f N, lateral %.1f / %.1f N, carbody %.4f / %.4f m/s^2, slab %.3e m\n",
               flex.wheel_dynamic, rigid.wheel_dynamic, flex.lateral, rigid.lateral, flex.carbody_acc, rigid.carbody_acc, flex.slab);
-  EXPECT_NEAR(flex.wheel_max, rigid.wheel_max, 0.02 * rigid.wheel_max);
-  EXPECT_NEAR(flex.wheel_dynamic, rigid.wheel_dynamic, 0.02 * rigid.wheel_max);
-  EXPECT_NEAR(flex.carbody_acc, rigid.carbody_acc, 0.02 * rigid.carbody_acc);
-  ASSERT_EQ(flex.wheel_series.size(), rigid.wheel_series.size());
-  double diff = 0;
-  for (std::size_t i = 0; i < flex.wheel_series.size(); ++i) diff = std::max(diff, std::abs(flex.wheel_series[i] - rigid.wheel_series[i]));
-  EXPECT_LT(diff, 0.02 * rigid.wheel_max);
+  expectTheRigidTrackLimit(flex, rigid);
   // The track deflects ≈ 1 µm under the wheels at ×1000: a bounded exchange keeps the structure there.
   EXPECT_LT(flex.slab, 1e-4);
 }
