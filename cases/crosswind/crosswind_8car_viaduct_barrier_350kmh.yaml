@@ -67,7 +67,10 @@ track:
   substructure_interval: 5  # slabs + girders step 0.5 ms, exchanging with the rails at that rate
   window:
     sliding: true
-    boundary: 20.0          # m behind the last and ahead of the first wheelset
+    # m behind the last and ahead of the first wheelset: within 0.2 % of a fixed 410 m window for the
+    # wheel, rail, slab and deck maxima; the bearings' longitudinal forces 4 % low (30 m: 1 %)
+    # (docs/validation.md, "Rail modes and the window length")
+    boundary: 20.0
     slabs_per_shift: 1
     span_window: true
     boundary_spans: 1

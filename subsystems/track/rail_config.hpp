@@ -3,6 +3,7 @@
 // SI units throughout. Defaults: CHN60 rail and CRTS II fasteners of
 // shared/reference/track_bridge.md §1–2; values marked [chosen] are not given there (or the
 // sheet gives several) and were chosen here, with the reason next to them.
+#include <string>
 #include <vector>
 
 #include "hstsim/core/schema.hpp"
@@ -104,7 +105,9 @@ struct FastenerSet {
 
 // Modal truncation: in each direction every mode k = 1, 2, ... whose free simply supported
 // frequency (bending branch of the Timoshenko equation; torsion: k·π/L·sqrt(GK/ρI_p)) is at
-// most the cut-off is kept, at most max_modes of them. Choose the cut-off at 2–3 kHz for
+// most the cut-off is kept; a cut-off that needs more than max_modes modes is an input error
+// (never a silent truncation: the mode count grows with the window, ≈ 2.5 vertical modes per
+// metre at 2 kHz, so 400 modes reached only 1.0 kHz on a 247 m window). Choose the cut-off at 2–3 kHz for
 // wheel–rail work, and in any case above the pinned-pinned frequency (≈ 1 kHz for 0.65 m).
 // Axial: k·c/(2L), c = √(EA/m) ≈ 5.13 km/s, so the 3 kHz default keeps ≈ 1.17 modes per metre
 // of window; the displacement under a point force converges like 1/a_max (a cusp), ≈ 4β/(π
@@ -115,7 +118,7 @@ struct RailModes {
   double max_frequency_lateral = 3000.0;   // Hz
   double max_frequency_torsion = 3000.0;   // Hz
   double max_frequency_axial = 3000.0;     // Hz [chosen: the others' cut-off]
-  int max_modes = 400;                     // per direction, hard maximum
+  int max_modes = 4000;                    // per direction: a guard against runaway counts (cost), not a truncation
 
   template <class V>
   void visit(V& v) {
@@ -124,9 +127,20 @@ struct RailModes {
     v.optional("max_frequency_lateral", max_frequency_lateral, {"Hz", "Cut-off of the lateral bending modes"}, s::positive());
     v.optional("max_frequency_torsion", max_frequency_torsion, {"Hz", "Cut-off of the torsion modes"}, s::positive());
     v.optional("max_frequency_axial", max_frequency_axial, {"Hz", "Cut-off of the axial (longitudinal) modes, k*c/(2L) with c = sqrt(EA/m)"}, s::positive());
-    v.optional("max_modes", max_modes, {"-", "Hard maximum of modes per direction"}, s::between(1, 2000));
+    v.optional("max_modes", max_modes, {"-", "Most modes per direction; a cut-off needing more is an input error (not truncated)"}, s::between(1, 4000));
   }
 };
+
+// The modes' frequencies as the model keeps them (direction 0 vertical, 1 lateral, 2 torsion,
+// 3 axial; k ≥ 1, axial k ≥ 0): simply supported Timoshenko bending, torsion k·π/L·√(GK/ρI_p),
+// axial k·c/(2L). In Hz.
+double railModeFrequency(const RailSection& s, double window_length, int direction, int k);
+// How many modes of a direction lie at or below the cut-off over the window (counted up to
+// `limit`): what the cut-off asks for, before max_modes.
+int railModesForCutOff(const RailSection& s, double window_length, int direction, double cut_off_hz, int limit);
+// The input error's text for a cut-off that needs more than max_modes modes.
+std::string railModeLimitMessage(const RailSection& s, double window_length, int direction, double cut_off_hz, int max_modes);
+
 
 // How the fasteners enter the modal equations. matrix: k·ΦᵀΦ in K and C (dense blocks of
 // modes × modes, exact Jacobian; every residual and solve O(modes²)). sums: the fastener forces

@@ -130,6 +130,38 @@ Index RailModal::dofOffset(int rail, RailDirection d, bool rotation) const {
   return o;
 }
 
+double railModeFrequency(const RailSection& s, double window_length, int direction, int k) {
+  const double pi = std::numbers::pi;
+  const double a = k * pi / window_length;
+  if (direction == 2) return a * std::sqrt(s.torsional_rigidity / s.polar_inertia_per_length) / (2 * pi);
+  if (direction == 3) return a * std::sqrt(s.youngs_modulus * s.area / s.mass_per_length) / (2 * pi);
+  return RailModal::timoshenkoBendingOmega(s.youngs_modulus, s.shear_modulus, s.shear_coefficient, s.mass_per_length / s.area, s.area,
+                                           direction == 0 ? s.vertical_inertia : s.lateral_inertia, a) /
+         (2 * pi);
+}
+
+int railModesForCutOff(const RailSection& s, double window_length, int direction, double cut_off_hz, int limit) {
+  // Bending and torsion: k = 1, 2, ...; axial: k = 0, 1, ..., the translation (k = 0) always kept.
+  // The count stops at `limit`: the Timoshenko bending branch levels off below the shear
+  // frequency, so above it every wave number qualifies.
+  int n = 0;
+  if (direction == 3) {
+    n = 1;
+    while (n < limit && railModeFrequency(s, window_length, direction, n) <= cut_off_hz) ++n;
+    return n;
+  }
+  while (n < limit && railModeFrequency(s, window_length, direction, n + 1) <= cut_off_hz) ++n;
+  return n;
+}
+
+std::string railModeLimitMessage(const RailSection& s, double window_length, int direction, double cut_off_hz, int max_modes) {
+  const int shown = std::max(max_modes, 1);
+  return "cut-off " + num(cut_off_hz) + " Hz needs more than modes.max_modes = " + std::to_string(max_modes) + " modes over the " +
+         num(window_length) + " m rail window (" + std::to_string(shown) + " modes reach only " +
+         num(railModeFrequency(s, window_length, direction, direction == 3 ? shown - 1 : shown)) +
+         " Hz): raise modes.max_modes (at most 4000) or lower the cut-off";
+}
+
 void RailModal::assemble() {
   const RailConfig& c = config_;
   const RailSection& s = c.section;
@@ -139,29 +171,18 @@ void RailModal::assemble() {
   const double kGA = s.shear_coefficient * s.shear_modulus * s.area;
   const double pi = std::numbers::pi;
 
-  // Mode counts from the cut-offs.
+  // Mode counts from the cut-offs. A cut-off that asks for more modes than max_modes is refused,
+  // not truncated: a window cut short of its cut-off resolves less than the case says (at 400
+  // modes a 247 m window's vertical modes end at 1.0 kHz instead of 2 kHz, and the fastener
+  // forces and wheel unloading of the 8-car viaduct case moved by 2 % and 14 %).
   const double fmax[kRailDirections] = {c.modes.max_frequency_vertical, c.modes.max_frequency_lateral, c.modes.max_frequency_torsion,
                                         c.modes.max_frequency_axial};
   const char* fkey[kRailDirections] = {"modes.max_frequency_vertical", "modes.max_frequency_lateral", "modes.max_frequency_torsion",
                                        "modes.max_frequency_axial"};
-  auto omega = [&](int d, int k) {
-    const double a = k * pi / L_;
-    if (d == 2) return a * std::sqrt(s.torsional_rigidity / s.polar_inertia_per_length);
-    if (d == 3) return a * std::sqrt(s.youngs_modulus * s.area / s.mass_per_length);
-    return timoshenkoBendingOmega(s.youngs_modulus, s.shear_modulus, s.shear_coefficient, rho, s.area,
-                                  d == 0 ? s.vertical_inertia : s.lateral_inertia, a);
-  };
   for (int d = 0; d < kRailDirections; ++d) {
-    int n = 0;
-    if (d == 3) {
-      // Axial modes k = 0, 1, ...: the rigid translation (held by the fasteners) is always kept.
-      n = 1;
-      while (n < c.modes.max_modes && omega(d, n) / (2 * pi) <= fmax[d]) ++n;
-      n_[d] = n;
-      continue;
-    }
-    while (n < c.modes.max_modes && omega(d, n + 1) / (2 * pi) <= fmax[d]) ++n;
-    if (n == 0) bad(fkey[d], "cut-off " + num(fmax[d]) + " Hz is below the first mode (" + num(omega(d, 1) / (2 * pi)) + " Hz)");
+    const int n = railModesForCutOff(s, L_, d, fmax[d], c.modes.max_modes + 1);
+    if (n == 0) bad(fkey[d], "cut-off " + num(fmax[d]) + " Hz is below the first mode (" + num(railModeFrequency(s, L_, d, 1)) + " Hz)");
+    if (n > c.modes.max_modes) bad(fkey[d], railModeLimitMessage(s, L_, d, fmax[d], c.modes.max_modes));
     n_[d] = n;
   }
   per_rail_ = 2 * n_[0] + 2 * n_[1] + n_[2] + n_[3];

@@ -234,6 +234,15 @@ struct TrackConfig {
                 " m, but slab length + slab_gap is " + slab::detail::num(slabPitch()) +
                 " m (the rail supports must stay evenly spaced across the joints)");
     v.check(slab.start == 0.0, "slab.start", "the slabs are placed by track.start and track.slab_gap; leave slab.start out");
+    // The rails' cut-offs over this window (RailModal refuses them too; here with the case's line).
+    const double rail_cut_off[4] = {rail.modes.max_frequency_vertical, rail.modes.max_frequency_lateral, rail.modes.max_frequency_torsion,
+                                    rail.modes.max_frequency_axial};
+    const char* rail_cut_off_key[4] = {"rail.modes.max_frequency_vertical", "rail.modes.max_frequency_lateral", "rail.modes.max_frequency_torsion",
+                                       "rail.modes.max_frequency_axial"};
+    for (int d = 0; d < 4; ++d)
+      if (rail_cut_off[d] > 0 && rail.modes.max_modes >= 1 && windowLength() > 0)
+        v.check(railModesForCutOff(rail.section, windowLength(), d, rail_cut_off[d], rail.modes.max_modes + 1) <= rail.modes.max_modes,
+                rail_cut_off_key[d], railModeLimitMessage(rail.section, windowLength(), d, rail_cut_off[d], rail.modes.max_modes));
     for (double x : rail.output_points)
       v.check(x > railWindowStart() && x < railWindowStart() + windowLength(), "rail.output_points",
               "chainage " + slab::detail::num(x) + " m is outside the rail window [" + slab::detail::num(railWindowStart()) + ", " +

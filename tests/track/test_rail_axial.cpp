@@ -42,8 +42,9 @@ RailConfig axialRail(int axial_modes) {
   c.window_length = 400 * 0.65;
   c.fastener_coupling = FastenerCoupling::kSums;
   c.modes.max_frequency_vertical = c.modes.max_frequency_lateral = c.modes.max_frequency_torsion = 30.0;
-  c.modes.max_modes = axial_modes;
-  c.modes.max_frequency_axial = 1e6;  // the mode count is set by max_modes
+  // The cut-off half-way between modes n − 1 and n (k·c/(2L), k = 0 … n − 1 kept): n modes.
+  const double c_bar = std::sqrt(c.section.youngs_modulus * c.section.area / c.section.mass_per_length);
+  c.modes.max_frequency_axial = (axial_modes - 0.5) * c_bar / (2 * c.window_length);
   return c;
 }
 

@@ -428,6 +428,76 @@ TEST(RailModal, WheelLoadsBatchedEqualTheLoadByLoadModalSums) {
   EXPECT_GT(f.cwiseAbs().maxCoeff(), 1e3);  // the loads are in the window
 }
 
+// The modal cut-off is a frequency, so the model's resolution must not depend on the window's
+// length: a static wheel load over a support of a 59.8 m and of a 260 m window (92 and 400
+// CRTS II cells, the track's layout), both cut at 2 kHz vertically (151 and 650 modes), give the
+// same deflection under the load. Reference: what a truncated solution misses is its tail, the
+// load's modes beyond the last kept wave number a_n = nπ/L on the bare rail, Σ_{k>n} P sin²(a_k ξ)/K_k
+// with K_k = (L/2)·EI a⁴/(1 + EI a²/κGA) (Timoshenko's static stiffness; the fasteners barely
+// stiffen those short waves). Both windows cut the same band (a > a_max of the 2 kHz cut-off);
+// their grids place the band's edge within one wave-number step π/L of each other, and the
+// (shear-dominated, ∝ 1/a_max) tail moves by that step's share (π/L)/a_max = 0.66 % of itself:
+// bound 1.5 × that share of the larger tail, 1.9e-7 m here. The far ends (30 m and more from the
+// load, e^{−βx} < 1e-17) do not enter. Until 2026-12-24 max_modes (400) cut the 260 m window at
+// 1.04 kHz without a word: its deflection was then 2.0 % (1.6e-5 m) short, 80 times the bound.
+TEST(RailModal, ResolutionAtACutOffDoesNotDependOnTheWindowLength) {
+  const double P = 1.0e5;
+  double w[2] = {0, 0}, tail[2] = {0, 0}, a_last[2] = {0, 0}, step[2] = {0, 0};
+  const int cells[2] = {92, 400};
+  for (int i = 0; i < 2; ++i) {
+    RailConfig c;
+    c.window_length = cells[i] * c.support_spacing;
+    c.support_offset = 0.5 * c.support_spacing;
+    c.fastener_coupling = FastenerCoupling::kSums;
+    c.modes.max_frequency_vertical = 2000.0;
+    c.modes.max_frequency_lateral = c.modes.max_frequency_torsion = c.modes.max_frequency_axial = 30.0;
+    const RailModal shape(c);
+    const int n = shape.modeCount(RailDirection::kVertical);
+    ASSERT_EQ(n, railModesForCutOff(c.section, c.window_length, 0, 2000.0, 100000)) << "the cut-off's modes, all of them";
+    const std::size_t j0 = shape.supportCount() / 2;
+    const double x0 = shape.supportChainage(j0), xi = x0 - c.start, L = c.window_length;
+    const RailLoad load{0, x0, 0.0, 0.0, -P, 0.0, 0.0};
+    RailModal model(c);
+    model.setLoads(std::span(&load, 1));
+    Vector f = Vector::Zero(model.dofCount());
+    model.inputLoad(0.0, f);
+    Eigen::SimplicialLDLT<SparseMatrix> ldlt(model.staticStiffness(1e-12));
+    ASSERT_EQ(ldlt.info(), Eigen::Success);
+    const Vector q = ldlt.solve(f), zero = Vector::Zero(model.dofCount());
+    w[i] = -model.railMotion(0, x0, q, zero).vertical;
+    const RailSection& s = c.section;
+    const double EI = s.youngs_modulus * s.vertical_inertia, kGA = s.shear_coefficient * s.shear_modulus * s.area;
+    for (int k = n + 1; k <= 200 * n; ++k) {
+      const double a = k * kPi / L, sn = std::sin(a * xi);
+      tail[i] += P * sn * sn / (0.5 * L * EI * std::pow(a, 4) / (1 + EI * a * a / kGA));
+    }
+    a_last[i] = n * kPi / L;
+    step[i] = kPi / L;
+    std::printf("window %.1f m: %d vertical modes, deflection under %.0f kN %.6e m, tail %.3e m\n", L, n, P / 1e3, w[i], tail[i]);
+  }
+  const double bound = 1.5 * std::max(tail[0], tail[1]) * std::max(step[0], step[1]) / std::min(a_last[0], a_last[1]);
+  std::printf("difference %.3e m, bound %.3e m\n", std::abs(w[0] - w[1]), bound);
+  EXPECT_NEAR(w[0], w[1], bound);
+}
+
+TEST(RailModal, ACutOffNeedingMoreModesThanMaxModesIsAnInputError) {
+  RailConfig c;  // 60 m window: 3 kHz vertically needs ≈ 207 modes; the other families cut low
+  c.modes.max_frequency_lateral = c.modes.max_frequency_torsion = c.modes.max_frequency_axial = 300.0;
+  c.modes.max_modes = 100;
+  try {
+    const RailModal m(c);
+    FAIL() << "expected an input error";
+  } catch (const hstsim::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("track.rail.modes.max_frequency_vertical"), std::string::npos) << what;
+    EXPECT_NE(what.find("max_modes = 100"), std::string::npos) << what;
+  }
+  const int needed = railModesForCutOff(c.section, c.window_length, 0, c.modes.max_frequency_vertical, 4000);
+  c.modes.max_modes = needed;  // exactly what it needs: accepted
+  const RailModal m(c);
+  EXPECT_EQ(m.modeCount(RailDirection::kVertical), needed);
+}
+
 TEST(RailModal, BadInputNamesTheKey) {
   RailConfig c;
   c.support_spacing = 0.0;

@@ -209,7 +209,10 @@ std::vector<std::string> thousandfoldStiffTrack() {
       "track.slab.mortar.vertical_stiffness=9.0e11",         "track.slab.mortar.horizontal_stiffness=1.0e11",
       "track.slab.youngs_modulus=3.9e13",                    "track.embankment.base_youngs_modulus=3.0e13",
       "track.embankment.subgrade_stiffness=6.0e10",          "track.embankment.subgrade_horizontal_stiffness=2.6e9",
-      // The same wave numbers as the flexible track (cut-offs × √1000): the frequencies scale.
+      // The same wave numbers as the flexible track (cut-offs × √1000): the frequencies scale,
+      // torsion's too with G·K × 1000 (before 2026-12-24 G·K stayed, and the torsion cut-off
+      // asked for every wave number, silently capped at 400 modes).
+      "track.rail.section.torsional_rigidity=1.9587e8",
       "track.rail.modes.max_frequency_vertical=63246",       "track.rail.modes.max_frequency_lateral=31623",
       "track.rail.modes.max_frequency_torsion=31623",
       // The slabs' heave on the stiff mortar is at ≈ 6.7 kHz: the rail–seat exchange must run at
@@ -595,6 +598,7 @@ TEST(TrainTrack, CrosswindOnAVeryStiffViaductGivesTheRigidTrackUnloadingAndReach
       "track.slab.youngs_modulus=3.9e13",
       "bridge.girder.youngs_modulus=3.45e13",                "bridge.girder.shear_modulus=1.4375e13",
       "bridge.piers.model=rigid",                            "bridge.bearings.rigid=true",
+      "track.rail.section.torsional_rigidity=1.9587e8",  // G·K × 1000 as E and G: the torsion cut-off's wave numbers too
       "track.rail.modes.max_frequency_vertical=63246",       "track.rail.modes.max_frequency_lateral=31623",
       "track.rail.modes.max_frequency_torsion=31623",
       "track.substructure_interval=1",                       "track.integrator.max_step=1.0e-4"};
