@@ -174,7 +174,7 @@ void RailModal::assemble() {
   // Mode counts from the cut-offs. A cut-off that asks for more modes than max_modes is refused,
   // not truncated: a window cut short of its cut-off resolves less than the case says (at 400
   // modes a 247 m window's vertical modes end at 1.0 kHz instead of 2 kHz, and the fastener
-  // forces and wheel unloading of the 8-car viaduct case moved by 2 % and 14 %).
+  // forces and wheel unloading of the 8-car viaduct case moved by 2 % and 11 %).
   const double fmax[kRailDirections] = {c.modes.max_frequency_vertical, c.modes.max_frequency_lateral, c.modes.max_frequency_torsion,
                                         c.modes.max_frequency_axial};
   const char* fkey[kRailDirections] = {"modes.max_frequency_vertical", "modes.max_frequency_lateral", "modes.max_frequency_torsion",
