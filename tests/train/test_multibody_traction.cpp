@@ -806,3 +806,109 @@ TEST(MultibodyBrake, RestartAndThreadsGiveBitwiseTheSameResultsWhileBraking) {
   for (const auto& [key, values] : one.allReals())
     if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
 }
+
+namespace {
+// The target-speed driver's case: one motor car (four torque-source drives) under a constant
+// envelope F, Davis resistance R = a + b v + c v² on its carbody [chosen: 2 kN, 30 N s/m,
+// 3 N s²/m² — 5.6 kN at 30 m/s], from 30 m/s to a target of 30.3 m/s. The controller: notch
+// target k (v* − V) (k = speed_gain), the applied notch approaching it with the driver's 0.1 s
+// lag under the jerk's rate limit (here 20 m/s³ over 0.9 m/s²: 22/s, never reached — the
+// largest rate asked is k Δv / 0.1 s = 6/s), so the loop stays linear.
+constexpr double kTargetForce = 4.0e4, kTargetGain = 2.0, kTargetV0 = 30.0, kTargetSpeed = 30.3;
+constexpr double kDavisA = 2000.0, kDavisB = 30.0, kDavisC = 3.0;
+std::string targetSpeedCar() {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "formation: [motor]\nspeed: %.17g\nstart: 100.0\nlongitudinal_motion: free\n"
+                "integrator: {method: zhai, step: 2.5e-4}\n"
+                "traction:\n"
+                "  car_types: [{name: motor, kind: motor, motored_axles: 4, resistance_a: %.17g, resistance_b: %.17g, resistance_c: %.17g},\n"
+                "              {name: trailer, kind: trailer}]\n"
+                "  drive: {motor_model: torque_source, torque_time_constant: 0.01, rotor_inertia: 5.0, coupling_stiffness: 2.0e5,\n"
+                "          coupling_damping: 100.0, gear_ratio: 2.379, gear_efficiency: 0.975,\n"
+                "          anti_slip: {enabled: true, slip_speed: 0.4, cut_rate: 20.0, ramp_rate: 0.5}}\n"
+                "  tractive_effort: {pieces: [{a: %.17g}]}\n"
+                "  driver: {mode: target_speed, at: [0.0], target_speed: [%.17g], speed_gain: %.17g, jerk_limit: 20.0}\n",
+                kTargetV0, kDavisA, kDavisB, kDavisC, kTargetForce, kTargetSpeed, kTargetGain);
+  return buf;
+}
+}  // namespace
+
+// (m) The target-speed driver on the multibody train. Its design, linearised about the steady
+// state (the envelope F constant here): M_eff V' = n F − R(V), τ_n n' = k (v* − V) − n, with
+// M_eff the car's mass and its rotating parts (test (a)), τ_n = 0.1 s. Steady state: the notch
+// n_s = R(v_s)/F and k (v* − v_s) F = R(v_s) — a proportional controller holds the speed
+// R(v_s)/(kF) below its target (solved here as the quadratic it is), and the tractive force is
+// the Davis resistance at v_s. About it, the characteristic polynomial
+//   τ_n M_eff s² + (M_eff + τ_n R') s + (kF + R') = 0,  R' = b + 2c v_s,
+// has two real roots (ζ > 1): no overshoot, and the error e(t) = A e^{s1 t} + B e^{s2 t} from
+// e(0) = V0 − v_s, M_eff e'(0) = F δn(0) − R' e(0) with δn(0) = −n_s (the notch starts at 0)
+// gives the settling time to 2 % of the initial error. Checked: no overshoot beyond the car's ringing, the settling time
+// against the closed form's, the speed, notch and creep force at 6 s against v_s, R/F, R(v_s).
+TEST(MultibodyDriver, TargetSpeedIsReachedAndHeldAsTheControllerDesignGives) {
+  MultibodyTrain train("multibody_train", trainConfig(targetSpeedCar()), fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const auto& dc = train.drives()->config().drive;
+  const double r0 = fixture().contact.rollingRadius(), Jw = train.car(0).model().description().bodies[3].inertia[1];
+  const double M = train.car(0).model().totalMass() + 4 * Jw / (r0 * r0) + 4 * dc.rotor_inertia * dc.gear_ratio * dc.gear_ratio * dc.gear_efficiency / (r0 * r0);
+  const double k = kTargetGain, F = kTargetForce, tau = 0.1;
+  auto R = [](double v) { return kDavisA + kDavisB * v + kDavisC * v * v; };
+  // k (v* − v) F = a + b v + c v²: c v² + (b + kF) v + a − kF v* = 0, the positive root.
+  const double qb = kDavisB + k * F, qc = kDavisA - k * F * kTargetSpeed;
+  const double vs = (-qb + std::sqrt(qb * qb - 4 * kDavisC * qc)) / (2 * kDavisC);
+  const double Rp = kDavisB + 2 * kDavisC * vs, ns = R(vs) / F;
+  const double pa = tau * M, pb = M + tau * Rp, pc = k * F + Rp, disc = pb * pb - 4 * pa * pc;
+  ASSERT_GT(disc, 0.0);  // overdamped by design
+  const double s1 = (-pb + std::sqrt(disc)) / (2 * pa), s2 = (-pb - std::sqrt(disc)) / (2 * pa);
+  // Initial conditions of the linear model: e = V − v_s, δn = n − n_s = −n_s (the notch starts at 0).
+  const double e0 = kTargetV0 - vs, de0 = (F * (0.0 - ns) - Rp * e0) / M;  // M e' = F δn − R' e
+  const double A = (de0 - s2 * e0) / (s1 - s2), B = e0 - A;
+  auto closed = [&](double t) { return A * std::exp(s1 * t) + B * std::exp(s2 * t); };
+  double t_settle_closed = 0;
+  for (double t = 0; t < 10.0; t += 1e-4)
+    if (std::abs(closed(t)) > 0.02 * std::abs(e0)) t_settle_closed = t;
+  const double h = 1e-3;
+  double overshoot = 0, t_settle = 0, worst = 0;
+  for (long n = 0; n < 6000; ++n) {
+    train.advance(static_cast<double>(n) * h, h);
+    const double t = static_cast<double>(n + 1) * h, e = train.frameSpeed() - vs;
+    overshoot = std::max(overshoot, e);
+    if (std::abs(e) > 0.02 * std::abs(e0)) t_settle = t;
+    worst = std::max(worst, std::abs(e - closed(t)));
+  }
+  double force = 0;
+  for (std::size_t a = 0; a < train.drives()->axleCount(); ++a) force += train.drives()->axle(a).creep_force;
+  std::printf("[figure] target-speed driver: v* %.4f m/s, steady v_s %.6f (closed form) / %.6f m/s (run at 6 s), notch %.6f / %.6f; "
+              "poles %.4f, %.4f 1/s; settling (2 %% of %.4f m/s) %.3f s / %.3f s (closed form); overshoot above v_s %.2e m/s; largest "
+              "difference to the closed form %.2e m/s; creep force %.2f N, Davis R(v_s) %.2f N\n",
+              kTargetSpeed, vs, train.frameSpeed(), ns, train.notch(), s1, s2, e0, t_settle, t_settle_closed, overshoot, worst, force, R(vs));
+  // Margins: the torque source's 10 ms lag and the notch's explicit update per 1 ms macro step
+  // (h/τ_n = 1 %) move the closed form's poles by ~1 %: the settling time within 2 % + 20 ms.
+  EXPECT_NEAR(t_settle, t_settle_closed, 0.02 * t_settle_closed + 0.02);
+  // No overshoot: the error approaches 0 from below; what can show above v_s is the car's
+  // ringing on the frames' speed, far below the 2 % band (1e-3 of e0 allowed).
+  EXPECT_LT(overshoot, 1e-3 * std::abs(e0));
+  EXPECT_LT(worst, 0.02 * std::abs(e0));  // the whole trace follows the linear design within its band
+  // At 6 s the error left is e^{s1 6 s} ≈ 1e-5 of e0: the steady state, to the car's ringing.
+  EXPECT_NEAR(train.frameSpeed(), vs, 1e-3 * std::abs(e0));
+  EXPECT_NEAR(train.notch(), ns, 1e-3 * ns);
+  // The tractive force at the rail is the Davis resistance at v_s (the creep forces carry it
+  // to the carbody; 0.5 %: the wheelsets' and rotors' inertia at the remaining acceleration
+  // and the suspension's ringing are far below).
+  EXPECT_NEAR(force, R(vs), 5e-3 * R(vs));
+}
+
+// (m') Restart and threads bitwise while the target-speed controller acts (the applied notch,
+// its only state, is in the checkpoint; the frames' speed it reads is too).
+TEST(MultibodyDriver, TargetSpeedRestartGivesBitwiseTheSameResults) {
+  std::string s = targetSpeedCar();
+  s.replace(s.find("formation: [motor]"), 18, "formation: [motor, trailer]\npartitions: 2");
+  const MultibodyTrainConfig c = trainConfig(s);
+  const StateArchive one = runAcrossARestart(c, 1, 0.5, 0.5), two = runAcrossARestart(c, 2, 0.5, 0.5), restarted = runAcrossARestart(c, 1, 0.25, 0.5);
+  omp_set_num_threads(1);
+  EXPECT_TRUE(one == two);
+  EXPECT_TRUE(one == restarted);
+  EXPECT_GT(one.reals("multibody_train/free_motion")[1], 0.05);  // the controller's notch is up and moving at the split
+  for (const auto& [key, values] : one.allReals())
+    if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
+}
