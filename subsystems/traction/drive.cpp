@@ -2,8 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace hstsim::traction {
+
+double torqueRipple(const std::vector<RippleComponent>& ripple, double t, double stator_angle) {
+  double r = 0.0;
+  for (const RippleComponent& c : ripple)
+    r += c.amplitude * std::sin((c.stator_order > 0 ? c.stator_order * stator_angle : 2.0 * std::numbers::pi * c.frequency * t) + c.phase);
+  return r;
+}
+
+double statorSpeed(const InductionMotorParameters& m, double motor_speed, double torque) {
+  const double p = m.pole_pairs, psi = m.flux_reference;
+  return p * motor_speed + 2.0 * torque * m.rotor_resistance / (3.0 * p * psi * psi);
+}
+
+double wrapAngle(double angle) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  return angle - kTwoPi * std::floor(angle / kTwoPi);
+}
 
 void driveInitialState(const DriveConfig& c, double v, double* y) {
   std::fill(y, y + kStride, 0.0);
@@ -38,6 +56,7 @@ void driveDerivative(const DriveConfig& c, const AdhesionConfig& a, const double
     o.motor_torque = y[kTorque];
     dy[kTorque] = (command - y[kTorque]) / c.torque_time_constant;
     o.electrical_power = o.motor_torque * wm;
+    dy[kStatorAngle] = statorSpeed(c.motor, wm, o.motor_torque);
   } else {
     const FocOutput f = fieldOrientedControl(c.motor, command, wm, y + kCurrentD, y + kIntegratorD);
     motorDerivative(c.motor, y + kCurrentD, f.u_d, f.u_q, f.omega_s, wm, dy + kCurrentD);
@@ -45,7 +64,10 @@ void driveDerivative(const DriveConfig& c, const AdhesionConfig& a, const double
     dy[kIntegratorQ] = f.dz_q;
     o.motor_torque = motorTorque(c.motor, y + kCurrentD);
     o.electrical_power = 1.5 * (f.u_d * y[kCurrentD] + f.u_q * y[kCurrentQ]);
+    dy[kStatorAngle] = f.omega_s;
   }
+  // Ripple on the air-gap torque (the harmonics the averaged models leave out, §5).
+  o.motor_torque *= 1.0 + in.torque_ripple;
   o.reaction_torque = -o.motor_torque;
 
   // Coupling, gear (rigid mesh; efficiency by the direction of power flow), wheelset.
@@ -81,7 +103,10 @@ double driveStoredEnergy(const DriveConfig& c, const double* y) {
                 c.coupling_stiffness * y[kCouplingTwist] * y[kCouplingTwist] + c.axle_stiffness * y[kAxleTwist] * y[kAxleTwist]);
 }
 
-void driveClamp(double* y) { y[kSlipFactor] = std::clamp(y[kSlipFactor], 0.0, 1.0); }
+void driveClamp(double* y) {
+  y[kSlipFactor] = std::clamp(y[kSlipFactor], 0.0, 1.0);
+  y[kStatorAngle] = wrapAngle(y[kStatorAngle]);
+}
 
 double axleTorsionFrequency(const DriveConfig& c) {
   return std::sqrt(c.axle_stiffness * (1.0 / (c.wheel_inertia + c.gear_inertia) + 1.0 / c.wheel_inertia));

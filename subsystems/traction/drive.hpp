@@ -8,6 +8,7 @@
 // (kStride doubles per axle, laid out as the k… offsets below); derivative() writes their
 // rates and reports the forces and powers the user needs (car force, energy balance).
 #include <cstddef>
+#include <vector>
 
 #include "hstsim/core/schema.hpp"
 #include "subsystems/traction/adhesion.hpp"
@@ -32,6 +33,37 @@ struct AntiSlipConfig {
     v.optional("ramp_rate", ramp_rate, {"1/s", "Torque-factor ramp-back rate below the set point"}, s::positive());
   }
 };
+
+// One component of the motors' torque ripple (traction_power.md §5, the MBS form
+// T_e(t) = T_avg [1 + Σ a_k sin φ_k(t)]), a harmonic the averaged motor models do not produce:
+// either at a fixed frequency, φ = 2π f t + φ0 (the 100 Hz beat of the single-phase 4QC's
+// DC-link ripple), or at a multiple n of the stator frequency, φ = n θ_s + φ0 (the inverter's
+// 6k-th harmonics), θ_s the stator angle integrated from θ̇_s = ω_s = p ω_m + ω_slip — so the
+// harmonic follows the speed, and its phase runs on without a jump when ω_s changes.
+struct RippleComponent {
+  double frequency = 0.0;  // Hz (0: a stator-frequency harmonic)
+  int stator_order = 0;    // -, n (0: a fixed frequency)
+  double amplitude = 0.0;  // -, share of the air-gap torque
+  double phase = 0.0;      // rad, φ0
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("frequency", frequency, {"Hz", "Fixed frequency of the ripple component (e.g. the 4QC's 100 Hz beat); or give stator_order"}, s::nonNegative());
+    v.optional("stator_order", stator_order, {"-", "Multiple of the motor's stator electrical frequency (e.g. 6, 12: the inverter's harmonics); or give frequency"}, s::atLeast(0));
+    v.required("amplitude", amplitude, {"-", "Amplitude as a share of the air-gap torque"}, s::between(0.0, 1.0));
+    v.optional("phase", phase, {"rad", "Phase at t = 0 (fixed frequency) or at a stator angle of 0"});
+    v.check((frequency > 0.0) != (stator_order > 0), "frequency", "give either frequency (Hz) or stator_order (a multiple of the stator frequency), one of them");
+  }
+};
+// Σ a_k sin φ_k at time t and stator angle θ_s (rad, electrical).
+double torqueRipple(const std::vector<RippleComponent>& ripple, double t, double stator_angle);
+// ω_s = p ω_m + ω_slip (electrical rad/s) of a motor at torque T: indirect FOC's slip at its flux
+// set point, ω_slip = 2 T R_r/(3 p ψ*²) (what it sets in the steady state; the dq model uses
+// its controller's own frame speed instead).
+double statorSpeed(const InductionMotorParameters& m, double motor_speed, double torque);
+// The stator angle kept in [0, 2π) (the ripple's harmonics are whole multiples of it).
+double wrapAngle(double angle);
 
 struct DriveConfig {
   MotorModel motor_model = MotorModel::kTorqueSource;
@@ -85,6 +117,7 @@ enum DriveIndex : std::size_t {
   kFluxQ,
   kIntegratorD,
   kIntegratorQ,
+  kStatorAngle,        // θ_s, electrical rad, the torque ripple's stator-frequency phase
   kStride
 };
 
@@ -95,6 +128,7 @@ struct DriveInputs {
   double torque_command;  // N·m at the motor before the anti-slip factor
   double brake_force = 0.0;   // N at the rail, pneumatic disc brake of this axle (≥ 0), half on each wheel's disc
   double brake_speed = 0.05;  // m/s, the disc torque is ramped over ±this circumferential speed (no reversal at rest)
+  double torque_ripple = 0.0; // -, relative ripple of the air-gap torque now (torqueRipple)
 };
 
 struct DriveOutputs {
@@ -117,7 +151,8 @@ void driveDerivative(const DriveConfig& c, const AdhesionConfig& adhesion, const
                      DriveOutputs& out);
 // Rotational kinetic and elastic energy of one axle (J).
 double driveStoredEnergy(const DriveConfig& c, const double* y);
-// Keeps the bounded states inside their range after a step (anti-slip factor in [0, 1]).
+// Keeps the bounded states inside their range after a step (anti-slip factor in [0, 1], stator
+// angle in [0, 2π)).
 void driveClamp(double* y);
 
 // The two-disc closed form of the axle torsion, √(k_t(1/J1 + 1/J2)) (rad/s), with wheel 1

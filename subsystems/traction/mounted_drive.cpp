@@ -29,12 +29,14 @@ void mountedDriveDerivative(const DriveConfig& c, const double* y, const Mounted
     o.motor_torque = y[kMountedTorque];
     if (dy) dy[kMountedTorque] = (o.torque_reference - y[kMountedTorque]) / c.torque_time_constant;
     o.electrical_power = o.motor_torque * wm;
+    if (dy) dy[kMountedStatorAngle] = statorSpeed(c.motor, wm, o.motor_torque);
   } else {
     const FocOutput f = fieldOrientedControl(c.motor, o.torque_reference, wm, y + kMountedCurrentD, y + kMountedIntegratorD);
     if (dy) {
       motorDerivative(c.motor, y + kMountedCurrentD, f.u_d, f.u_q, f.omega_s, wm, dy + kMountedCurrentD);
       dy[kMountedIntegratorD] = f.dz_d;
       dy[kMountedIntegratorQ] = f.dz_q;
+      dy[kMountedStatorAngle] = f.omega_s;
     }
     o.motor_torque = motorTorque(c.motor, y + kMountedCurrentD);
     o.electrical_power = 1.5 * (f.u_d * y[kMountedCurrentD] + f.u_q * y[kMountedCurrentQ]);

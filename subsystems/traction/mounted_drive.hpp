@@ -25,6 +25,7 @@ enum MountedIndex : std::size_t {
   kMountedFluxQ,
   kMountedIntegratorD,
   kMountedIntegratorQ,
+  kMountedStatorAngle,        // θ_s, electrical rad in [0, 2π): the phase of the stator-frequency ripple
   kMountedStride
 };
 
@@ -32,7 +33,7 @@ struct MountedDriveInputs {
   double wheelset_speed;  // ω_w, rad/s, the wheelset's absolute spin (+ rolling forward)
   double slip_speed;      // m/s, the wheelset's circumferential speed minus its speed over the rail (the controller's measure)
   double torque_command;  // N·m at the motor before the anti-slip factor
-  double torque_ripple = 0.0;  // -, relative ripple of the air-gap torque now (Σ a_k sin(2π f_k t + φ_k), traction_power.md §5)
+  double torque_ripple = 0.0;  // -, relative ripple of the air-gap torque now (torqueRipple: fixed frequencies and stator harmonics, traction_power.md §5)
 };
 
 struct MountedDriveOutputs {

@@ -119,6 +119,7 @@ struct TractionConfig {
   DriverConfig driver;
   BrakeConfig brake;
   ElectricalConfig electrical;
+  std::vector<RippleComponent> torque_ripple;  // on every motor's air-gap torque
 
   template <class V>
   void visit(V& v) {
@@ -129,6 +130,7 @@ struct TractionConfig {
     v.section("driver", driver, {"", "Driver's command programme"}, true);
     v.section("brake", brake, {"", "Brake blending: electric first, pneumatic disc brakes on all cars for the rest"});
     v.section("electrical", electrical, {"", "The train as an electrical load: pantographs, efficiency, voltage limits, DC link"});
+    v.list("torque_ripple", torque_ripple, {"", "Torque ripple on every motor's air-gap torque, T_e (1 + sum a_k sin phi_k), phi_k = 2 pi f_k t + phi0 (fixed frequency) or n_k theta_s + phi0 (a multiple of the stator frequency, theta_s the motor's stator angle)"});
   }
 };
 

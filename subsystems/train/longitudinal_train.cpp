@@ -425,6 +425,7 @@ void LongitudinalTrainModel::derivative(const LongitudinalTrainState& s, double 
       in.torque_command = torque;
       in.brake_force = pn * c.mass / total_mass_ / c.axles;
       in.brake_speed = tr.brake.stop_speed;
+      in.torque_ripple = traction::torqueRipple(tr.torque_ripple, t, y[driveOffset(a) + traction::kStatorAngle]);
       traction::DriveOutputs o;
       traction::driveDerivative(dc, tr.adhesion, y + driveOffset(a), in, dy + driveOffset(a), o);
       acc[i] += o.force;

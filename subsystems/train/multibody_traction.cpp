@@ -227,6 +227,8 @@ void MultibodyDrives::predict(std::size_t i, double dt, bool first) {
     step(y_, dy_, dy_prev_, a * traction::kMountedStride, traction::kMountedStride);
     double& k = y_[a * traction::kMountedStride + traction::kMountedSlipFactor];
     k = std::clamp(k, 0.0, 1.0);
+    double& angle = y_[a * traction::kMountedStride + traction::kMountedStatorAngle];
+    angle = traction::wrapAngle(angle);
     step(e_, de_, de_prev_, a * kEnergyStride, kEnergyStride);
   }
   step(e_, de_, de_prev_, axles_.size() * kEnergyStride + i, 1);
@@ -245,8 +247,9 @@ void MultibodyDrives::evaluateAxle(std::size_t a, double torque_command, double*
   const vehicle::WheelsetMotion& m = c.workspace().motion[static_cast<std::size_t>(ax.wheelset)];
   ax.slip_speed = m.spin * r0_ - m.speed;
   traction::MountedDriveInputs in{ww, ax.slip_speed, torque_command};
-  for (const RippleComponent& r : config_.torque_ripple) in.torque_ripple += r.amplitude * std::sin(2.0 * std::numbers::pi * r.frequency * c.time() + r.phase);
-  traction::mountedDriveDerivative(config_.drive, y_.data() + a * traction::kMountedStride, in, dy, ax.out);
+  const double* y = y_.data() + a * traction::kMountedStride;
+  in.torque_ripple = traction::torqueRipple(config_.torque_ripple, c.time(), y[traction::kMountedStatorAngle]);
+  traction::mountedDriveDerivative(config_.drive, y, in, dy, ax.out);
 }
 
 void MultibodyDrives::applyLoads(std::size_t i, double torque_command) {

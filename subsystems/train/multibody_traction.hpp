@@ -139,23 +139,8 @@ struct MultibodyBrakeConfig : traction::BrakeConfig {
   }
 };
 
-// One component of the motors' torque ripple (traction_power.md §5, the MBS form
-// T_e(t) = T_avg [1 + Σ a_k sin(2π f_k t + φ_k)]): a harmonic the averaged motor models do not
-// produce — the 100 Hz beat of the single-phase 4QC's DC-link ripple, a PWM or slot harmonic at
-// a fixed frequency.
-struct RippleComponent {
-  double frequency = 100.0;  // Hz
-  double amplitude = 0.0;    // -, share of the air-gap torque
-  double phase = 0.0;        // rad
-
-  template <class V>
-  void visit(V& v) {
-    namespace s = schema;
-    v.required("frequency", frequency, {"Hz", "Frequency of the ripple component"}, s::positive());
-    v.required("amplitude", amplitude, {"-", "Amplitude as a share of the air-gap torque"}, s::between(0.0, 1.0));
-    v.optional("phase", phase, {"rad", "Phase at t = 0"});
-  }
-};
+// The torque ripple's components (traction/drive.hpp): fixed frequencies and stator harmonics.
+using traction::RippleComponent;
 
 struct MultibodyTractionConfig {
   std::vector<DrivenCarType> car_types;
@@ -167,7 +152,7 @@ struct MultibodyTractionConfig {
   double friction_scale = 1.0;                           // -, on the contact's friction outside the sections
   std::vector<traction::AdhesionSection> low_adhesion;   // friction scales by chainage
   std::optional<MultibodyElectricalConfig> electrical;   // absent: an ideal supply, always collecting
-  std::vector<RippleComponent> torque_ripple;            // on every motor's air-gap torque (the same phase on all)
+  std::vector<RippleComponent> torque_ripple;            // on every motor's air-gap torque (fixed frequencies: the same phase on all; stator harmonics: each motor's own stator angle)
 
   template <class V>
   void visit(V& v) {
@@ -184,7 +169,7 @@ struct MultibodyTractionConfig {
                schema::between(0.0, 1.0));
     v.list("low_adhesion", low_adhesion, {"", "Low-adhesion sections: chainage ranges with a factor on the contact's friction (each wheelset reads its own chainage)"});
     v.optionalSection("electrical", electrical, {"", "Pantographs, DC link and losses of contact (absent: an ideal supply)"});
-    v.list("torque_ripple", torque_ripple, {"", "Torque ripple on every motor's air-gap torque, T_e (1 + sum a_k sin(2 pi f_k t + phi_k)) (inverter/4QC harmonics the motor models do not produce)"});
+    v.list("torque_ripple", torque_ripple, {"", "Torque ripple on every motor's air-gap torque, T_e (1 + sum a_k sin phi_k), phi_k = 2 pi f_k t + phi0 (fixed frequency) or n_k theta_s + phi0 (a multiple of the stator frequency, theta_s the motor's stator angle): the inverter/4QC harmonics the motor models do not produce"});
     bool motors = false;
     for (const DrivenCarType& c : car_types) motors = motors || c.motored_axles > 0;
     v.check(motors, "car_types", "no car type has motored_axles > 0");

@@ -447,3 +447,102 @@ TEST(TractionTrain, LossOfCollectionCutsTractionAfterTheDcLinkHoldUp) {
   m.evaluate(s, snap);
   EXPECT_NEAR(snap.traction_factor, (18.25e3 + 100.0 - 17.5e3) / 1.5e3, 1e-12);
 }
+
+// Torque ripple at a multiple of the stator frequency (traction_power.md §5: the inverter's
+// 6k-th harmonics) on the longitudinal train's drive (rotor, coupling, gear, two wheels with the
+// axle torsion between them): during a traction start from rest the ripple's frequency 6 f_s
+// rises with the speed, f_s = p ω_m/2π + f_slip (ω_m = i ω_wheel, f_slip from indirect FOC's
+// slip at the flux set point, ω_slip = 2 T R_r/(3 p ψ*²)), and crosses a torsional frequency f
+// at the speed v(f) = r (2π f/6 − ω_slip)/(p i) − Δv (Δv the wheel's slip speed over the rail).
+// The axle's twist (its torque k_t φ, each 50 ms window's oscillation after removing its mean
+// and trend) peaks when 6 f_s crosses the drive chain's torsional mode — the rotor against the
+// wheels through the coupling, between its two-disc limits wheels held by the creep √(k_c/J_m)
+// and free √(k_c(1/J_m + i²/J_wheels)) (31.8 / 37.0 Hz) — at a speed between those two limits'
+// crossing speeds, and is several times smaller well before and after. The wheel-against-wheel
+// mode (two-disc 102.7 Hz) shows no peak: the slip curve's slope at small slip,
+// dF/dΔv = 2 μ² N/K, damps it with ζ = r² dF/dΔv (1/J1 + 1/J2)/(2 ω_t) (printed, ≈ 0.5) — the
+// creep, not the axle's own damping, decides it (a falling friction makes it the roll–slip
+// oscillation instead).
+TEST(TorqueRipple, StatorHarmonicCrossesTheDriveTorsionAtTheClosedFormSpeed) {
+  auto c = emu(1, 1);
+  c.line.vertical = {};
+  c.traction->torque_ripple = {RippleComponent{0.0, 6, 0.05, 0.0}};
+  TrainRun r(c);
+  const auto& dc = r.model.config().traction->drive;
+  const auto& m = dc.motor;
+  const double dt = r.model.config().time_step, window = 0.05;
+  const long per = std::lround(window / dt);
+  const std::size_t o = r.model.driveOffset(0);
+  std::vector<double> amp, speed, slips, torques;
+  std::vector<double> tw(static_cast<std::size_t>(per));
+  for (int w = 0; w < 400 && r.s.v[0] < 6.0; ++w) {
+    double slip = 0, torque = 0;
+    for (long k = 0; k < per; ++k) {
+      r.model.step(r.s, dt);
+      tw[static_cast<std::size_t>(k)] = dc.axle_stiffness * r.s.y[o + kAxleTwist];
+      slip += r.s.y[o + kWheel1Speed] * dc.wheel_radius - r.s.v[0];
+      r.model.evaluate(r.s, r.snap);
+      torque += r.snap.axles[0].motor_torque;
+    }
+    // Oscillation amplitude: half the range after a least-squares line (the mean twist rises
+    // with the torque and the speed).
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (long k = 0; k < per; ++k) {
+      const double x = static_cast<double>(k), y = tw[static_cast<std::size_t>(k)];
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    const double nn = static_cast<double>(per), b = (nn * sxy - sx * sy) / (nn * sxx - sx * sx), a0 = (sy - b * sx) / nn;
+    double lo = 1e30, hi = -1e30;
+    for (long k = 0; k < per; ++k) {
+      const double y = tw[static_cast<std::size_t>(k)] - a0 - b * static_cast<double>(k);
+      lo = std::min(lo, y), hi = std::max(hi, y);
+    }
+    amp.push_back(0.5 * (hi - lo)), speed.push_back(r.s.v[0]), slips.push_back(slip / nn), torques.push_back(torque / nn);
+  }
+  auto crossing = [&](double f, std::size_t k) {
+    const double ws = 2.0 * torques[k] * m.rotor_resistance / (3.0 * m.pole_pairs * m.flux_reference * m.flux_reference);
+    return dc.wheel_radius * (2 * std::numbers::pi * f / 6.0 - ws) / (m.pole_pairs * dc.gear_ratio) - slips[k];
+  };
+  double peak = 0;
+  std::size_t kp = 0;
+  for (std::size_t k = 0; k < amp.size(); ++k)
+    if (amp[k] > peak) peak = amp[k], kp = k;
+  const double J_wheels = 2 * dc.wheel_inertia + dc.gear_inertia;
+  const double f_held = std::sqrt(dc.coupling_stiffness / dc.rotor_inertia) / (2 * std::numbers::pi);
+  const double f_free = std::sqrt(dc.coupling_stiffness * (1 / dc.rotor_inertia + dc.gear_ratio * dc.gear_ratio / J_wheels)) / (2 * std::numbers::pi);
+  const double v_lo = crossing(f_held, kp), v_hi = crossing(f_free, kp);
+  auto ampAt = [&](double v) {
+    for (std::size_t k = 0; k < speed.size(); ++k)
+      if (speed[k] >= v) return amp[k];
+    return -1.0;
+  };
+  // The wheel-against-wheel mode's creep damping at the start (μ of Curtius–Kniffler at rest).
+  const double mu = curtiusKniffler(0.0), N = 5.3e4 * 9.81 / 8.0, slope = 2.0 * mu * mu * N / c.traction->adhesion.k;
+  const double J1 = dc.wheel_inertia + dc.gear_inertia, J2 = dc.wheel_inertia, wt = axleTorsionFrequency(dc);
+  const double zeta = dc.wheel_radius * dc.wheel_radius * slope * (1 / J1 + 1 / J2) / (2 * wt);
+  std::printf("[figure] 6 f_s ripple (5 %%) in a start from rest: axle-twist oscillation peaks at %.4f m/s (%.1f N m), between the crossing speeds of "
+              "the drive chain's two-disc limits %.4f (held, %.2f Hz) .. %.4f m/s (free, %.2f Hz); at 0.6 / 1.5 x: %.1f / %.1f N m; wheel-against-wheel "
+              "mode %.2f Hz, crossed at %.3f m/s: creep damping zeta %.2f (no peak)\n",
+              speed[kp], peak, v_lo, f_held, v_hi, f_free, ampAt(0.6 * v_lo), ampAt(1.5 * v_hi), wt / (2 * std::numbers::pi),
+              crossing(wt / (2 * std::numbers::pi), kp), zeta);
+  // 50 ms windows: 0.02 m/s of speed resolution at the start's ≈ 0.35 m/s².
+  EXPECT_GE(speed[kp], v_lo - 0.02);
+  EXPECT_LE(speed[kp], v_hi + 0.02);
+  // A resonance passage, not a trend: amplified over the quasi-static transmission well below
+  // (measured 2.4x: the mode is damped by the coupling and the wheels' creep) and falling
+  // above (5.8x): twice either.
+  EXPECT_GT(peak, 2.0 * ampAt(0.6 * v_lo));
+  EXPECT_GT(peak, 2.0 * ampAt(1.5 * v_hi));
+}
+
+// The ripple's stator angle is a state (θ̇_s = ω_s) wrapped to [0, 2π): a harmonic of it runs
+// on without a phase jump when ω_s changes, and a fixed-frequency component reads the time.
+TEST(TorqueRipple, RippleOfTheStatorAngleAndOfTime) {
+  const std::vector<RippleComponent> r{{0.0, 6, 0.02, 0.3}, {100.0, 0, 0.01, 0.0}};
+  EXPECT_DOUBLE_EQ(torqueRipple(r, 0.0125, 1.1), 0.02 * std::sin(6 * 1.1 + 0.3) + 0.01 * std::sin(2 * std::numbers::pi * 100.0 * 0.0125));
+  EXPECT_NEAR(wrapAngle(7.0), 7.0 - 2 * std::numbers::pi, 1e-15);
+  EXPECT_NEAR(torqueRipple(r, 0.0, wrapAngle(123.4)), torqueRipple(r, 0.0, 123.4), 1e-12);  // a whole multiple
+  InductionMotorParameters m;
+  // ω_s = p ω_m + 2 T R_r/(3 p ψ*²): at ω_m = 100 rad/s and 1000 N m.
+  EXPECT_DOUBLE_EQ(statorSpeed(m, 100.0, 1000.0), m.pole_pairs * 100.0 + 2000.0 * m.rotor_resistance / (3.0 * m.pole_pairs * m.flux_reference * m.flux_reference));
+}

@@ -912,3 +912,71 @@ TEST(MultibodyDriver, TargetSpeedRestartGivesBitwiseTheSameResults) {
   for (const auto& [key, values] : one.allReals())
     if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
 }
+
+// (n) Torque ripple at multiples of the stator frequency (traction_power.md §5: the inverter's
+// 6 f_s and 12 f_s): one motor car held at a steady speed — its Davis resistance a constant
+// 40 kN [chosen] against the constant 40 kN envelope, so once the notch is up the speed stays —
+// at 20 m/s, ripple 2 % at 6 f_s and 1 % at 12 f_s on every motor's air-gap torque. The
+// spectrum of motor 1's air-gap torque over 2 s (Hann window, sampled at 0.5 ms) has its peaks
+// at 6 f_s and 12 f_s of the closed form f_s = p ω_m/2π + f_slip from the run's mean speed:
+// ω_m = i (V + Δv)/r0 (Δv the wheelset's slip speed), f_slip = ω_slip/2π with indirect FOC's
+// ω_slip = 2 T R_r/(3 p ψ*²) at the mean torque T. The slip frequency moves the peaks by
+// 6 f_slip ≈ 3.5 Hz: checked to matter. Restart bitwise with the stator angle in the checkpoint.
+TEST(MultibodyTraction, TorqueRippleOfTheStatorHarmonicsPeaksAtSixAndTwelveTimesTheStatorFrequency) {
+  std::string s = oneMotorCar(4.0e4, "  torque_ripple: [{stator_order: 6, amplitude: 0.02}, {stator_order: 12, amplitude: 0.01}]\n");
+  s.replace(s.find("{name: motor, kind: motor, motored_axles: 4}"), 44, "{name: motor, kind: motor, motored_axles: 4, resistance_a: 4.0e4}");
+  s.replace(s.find("speed: 30.0"), 11, "speed: 20.0");
+  const MultibodyTrainConfig c = trainConfig(s);
+  MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const double h = 5e-4, T = 2.0;
+  run(train, 0.0, 1.0, h);
+  const long n = std::lround(T / h);
+  std::vector<double> te(static_cast<std::size_t>(n)), tt(static_cast<std::size_t>(n));
+  double v = 0, slip = 0, torque = 0, v0 = train.frameSpeed();
+  for (long k = 0; k < n; ++k) {
+    const double t = 1.0 + static_cast<double>(k) * h;
+    train.advance(t, h);
+    const auto& ax = train.drives()->axle(0);
+    te[static_cast<std::size_t>(k)] = ax.out.motor_torque, tt[static_cast<std::size_t>(k)] = t + h;
+    v += train.frameSpeed(), slip += ax.slip_speed, torque += train.drives()->state(0)[traction::kMountedTorque];
+  }
+  v /= n, slip /= n, torque /= n;
+  const auto& dc = c.traction->drive;
+  const auto& m = dc.motor;
+  const double r0 = fixture().contact.rollingRadius();
+  const double wm = dc.gear_ratio * (v + slip) / r0, w_slip = 2.0 * torque * m.rotor_resistance / (3.0 * m.pole_pairs * m.flux_reference * m.flux_reference);
+  const double fs = (m.pole_pairs * wm + w_slip) / (2 * std::numbers::pi), fs_noslip = m.pole_pairs * wm / (2 * std::numbers::pi);
+  // Hann-windowed DFT of the torque's fluctuation, scanned in 0.01 Hz around each harmonic.
+  auto amplitude = [&](double f) {
+    std::complex<double> sum = 0;
+    double wsum = 0;
+    for (long k = 0; k < n; ++k) {
+      const double w = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n - 1));
+      sum += w * (te[static_cast<std::size_t>(k)] - torque) * std::exp(std::complex<double>(0.0, -2 * std::numbers::pi * f * tt[static_cast<std::size_t>(k)]));
+      wsum += w;
+    }
+    return 2.0 * std::abs(sum) / wsum;
+  };
+  for (int order : {6, 12}) {
+    double f_peak = 0, a_peak = 0;
+    for (double f = order * fs - 10.0; f <= order * fs + 10.0; f += 0.01) {
+      const double a = amplitude(f);
+      if (a > a_peak) a_peak = a, f_peak = f;
+    }
+    const double share = order == 6 ? 0.02 : 0.01;
+    std::printf("[figure] stator harmonic %d: spectrum peak %.2f Hz, %.2f N m; closed form %d f_s = %.2f Hz (%d p f_m without the slip %.2f Hz), "
+                "a T = %.2f N m; V %.4f m/s (drift %.1e over the window), wheel slip %.4f m/s, T %.1f N m\n",
+                order, f_peak, a_peak, order, order * fs, order, order * fs_noslip, share * torque, v, train.frameSpeed() - v0, slip, torque);
+    // The peak within 0.05 Hz: the steady speed moves 6 f_s by < 0.01 Hz over the window (drift
+    // printed), the Hann window's peak of a steady tone is unbiased to a 0.01 Hz scan.
+    EXPECT_NEAR(f_peak, order * fs, 0.05);
+    EXPECT_GT(std::abs(order * (fs - fs_noslip)), 20 * 0.05);  // the slip term matters at this check's resolution
+    // The amplitude: the ripple's share of the air-gap torque (the Hann window's scalloping at a
+    // 0.01 Hz scan is < 1e-4; the other harmonic's leakage 0.1 %): 1 %.
+    EXPECT_NEAR(a_peak, share * torque, 0.01 * share * torque);
+  }
+  // The stator angle in the checkpoint: restart bitwise.
+  const StateArchive one = runAcrossARestart(c, 1, 0.3, 0.3), restarted = runAcrossARestart(c, 1, 0.15, 0.3);
+  EXPECT_TRUE(one == restarted);
+}
