@@ -117,6 +117,7 @@ void TableVehicleContact::evaluate(const vehicle::WheelsetMotion& m, vehicle::Wh
   k.yawRate = m.yaw_rate;
   k.spinVelocity = m.spin;
   k.railLongitudinalVelocity = {rl.longitudinal_velocity, rr.longitudinal_velocity};
+  k.creepSpeedFloor = config_.creep_speed_floor;
   const WheelsetResult r = contact_.evaluateApproach(s, k, approach, config_.friction, m.friction_scale);
   out.force = r.force;
   out.moment = r.moment;

@@ -39,6 +39,7 @@ struct VehicleContactConfig {
   double friction = 0.3;               // -, for the non-Polach models
   double table_range = 0.012;          // m, ± lateral range of the contact table
   double table_step = 5e-4;            // m, table node spacing (refined where needed)
+  double creep_speed_floor = 0.0;      // m/s, creepages referred to max(V, this) (0: none)
 
   template <class V>
   void visit(V& v) {
@@ -58,6 +59,10 @@ struct VehicleContactConfig {
     v.optional("friction", friction, {"-", "Friction coefficient (kalker, shen_hedrick_elkins, fastsim; Polach takes its own)"}, s::between(0.0, 1.0));
     v.optional("table_range", table_range, {"m", "Lateral range +-y of the precomputed contact table"}, s::Range{0.0, 0.03, true, false});
     v.optional("table_step", table_step, {"m", "Node spacing of the contact table (refined at contact jumps)"}, s::positive());
+    v.optional("creep_speed_floor", creep_speed_floor,
+               {"m/s", "Creep regularisation near standstill: the creepages are referred to max(V, this), so below it the creep force is a law in the slip "
+                       "velocity (f11 dv / floor up to the friction limit) and stays bounded as V -> 0 (a braking stop; an explicit car step h needs "
+                       "floor >= 2 f11 r0^2 h / J_spin, README of coupling/wheel_rail); 0: none"}, s::nonNegative());
     v.check(flange_back < gauge, "flange_back", "must be smaller than the gauge");
     v.check(table_step <= table_range, "table_step", "must not exceed table_range");
   }

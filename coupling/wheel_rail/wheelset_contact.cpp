@@ -192,8 +192,10 @@ WheelsetResult WheelsetContact::evaluateApproach(const ContactState& rigid, cons
 
 WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetKinematics& k, const std::array<double, 2>& normal,
                                       bool byApproach, double friction, double friction_scale) const {
-  if (!(k.speed >= 0.0) || !std::isfinite(k.speed))
-    throw std::invalid_argument("WheelsetContact: speed must be finite and ≥ 0");
+  // With the creep regularisation a wheelset may roll slightly backwards about rest (its motion
+  // relative to a stopped frame); without it the creepages need V ≥ 0.
+  if (!std::isfinite(k.speed) || (!(k.speed >= 0.0) && !(k.creepSpeedFloor > 0.0)))
+    throw std::invalid_argument("WheelsetContact: speed must be finite and ≥ 0 (a wheelset rolling backwards needs wheel_rail.creep_speed_floor > 0)");
 
   WheelsetResult r;
   r.pose = rigid.pose;
@@ -206,6 +208,9 @@ WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetK
   // Columns of R = Rx(φ) Rz(ψ), exactly as in ContactGeometry::frame().
   const Vec3 ax{cy, cf * sy, sf * sy}, ay{-sy, cf * cy, sf * cy}, az{0.0, -sf, cf};
   const double V = k.speed;
+  // The creepages' reference speed (the creep regularisation below k.creepSpeedFloor; the
+  // creep laws' slip velocity, creepage × this, is the physical one either way).
+  const double Vc = std::max(std::abs(V), k.creepSpeedFloor);
   const double Omega = k.spinVelocity < 0.0 ? V / nominalRadius_ : k.spinVelocity;
   // Angular velocity of R(t) = Rx(φ(t)) Rz(ψ(t)) plus the spin about the (rotated) axle.
   const Vec3 omega = add(add(scale(k.rollRate, {1.0, 0.0, 0.0}), scale(k.yawRate, az)), scale(Omega, ay));
@@ -234,8 +239,8 @@ WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetK
         p.ty = cross(p.n, p.tx);
         p.slipVelocity = add(vC, cross(omega, p.position));
         p.slipVelocity[0] -= k.railLongitudinalVelocity[static_cast<std::size_t>(side)];  // relative to the rail's material
-        if (V > 0.0)  // at standstill the creepages are undefined and the rolling-contact theories do not apply
-          p.creepage = {dot(p.slipVelocity, p.tx) / V, dot(p.slipVelocity, p.ty) / V, dot(omega, p.n) / V};
+        if (Vc > 0.0)  // at standstill the creepages are undefined and the rolling-contact theories do not apply
+          p.creepage = {dot(p.slipVelocity, p.tx) / Vc, dot(p.slipVelocity, p.ty) / Vc, dot(omega, p.n) / Vc};
       }
     };
     // Creep forces of the loaded patches and the wheel's resultant (track frame, about C).
@@ -244,7 +249,7 @@ WheelsetResult WheelsetContact::solve(const ContactState& rigid, const WheelsetK
       w.moment = {};
       for (int i = 0; i < w.count; ++i) {
         PointResult& p = w.points[i];
-        p.creep = p.patch.normal_force > 0.0 ? model_.evaluate(p.patch, p.creepage, friction, V, friction_scale) : CreepForce{};
+        p.creep = p.patch.normal_force > 0.0 ? model_.evaluate(p.patch, p.creepage, friction, Vc, friction_scale) : CreepForce{};
         p.force = add(add(scale(p.creep.fx, p.tx), scale(p.creep.fy, p.ty)), scale(p.patch.normal_force, p.n));
         p.moment = add(cross(p.position, p.force), scale(p.creep.mz, p.n));
         w.force = add(w.force, p.force);

@@ -109,6 +109,10 @@ struct WheelsetKinematics {
   // flexible rail's running surface): the rail's part of the slip velocity, so the longitudinal
   // creepage is ((wheel material velocity) − this)·t_x / V. 0: the rail at rest (rigid track).
   std::array<double, 2> railLongitudinalVelocity{};
+  // Creep regularisation near standstill: the creepages are referred to max(V, this) (m/s), so
+  // below it the creep force is a law in the slip velocity itself (f11 Δv / floor, saturating
+  // at the friction limit) and stays bounded as V → 0. 0: none (the creepages per unit V).
+  double creepSpeedFloor = 0;
 };
 
 struct PointResult {

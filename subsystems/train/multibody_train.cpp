@@ -504,7 +504,11 @@ double MultibodyTrain::relativeMomentum() const {
 // bits for any thread count and partitioning of the same cars.
 void MultibodyTrain::updateFrameMotion(double t, double h) {
   frame_acceleration_ += (relativeForce() + relativeMomentum() / h) / effective_mass_;
-  const double V = cars_.front()->speedAt(t);
+  // The frames stop at rest rather than reverse (a braked train at a standstill: the bodies'
+  // motion about rest is relative to them, exactly as at speed); V0 + A τ rounds to ±ulp.
+  double V = cars_.front()->speedAt(t);
+  if (V <= 1e-12 && frame_acceleration_ < 0.0) V = 0.0, frame_acceleration_ = 0.0;
+  else if (V + frame_acceleration_ * h < 0.0) frame_acceleration_ = -V / h;
   for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, frame_acceleration_);
   if (drives_) {
     const double target = drives_->notchTarget(t, cars_.front()->chainageAt(t), V);

@@ -108,7 +108,11 @@ const std::vector<double>& Car::attachedModalLoads() const {
 void Car::evaluate(double t, const double* q, const double* v, const double* z, const BodyLoad* external, const double* external_modal, double* a,
                    double* zdot) const {
   try {
-    if (!(speedAt(t) > 0)) throw std::runtime_error("the car has come to a stop (speed " + std::to_string(speedAt(t)) + " m/s)");
+    // Prescribed motion: the run ends where the speed does. Free frames (a train's own motion)
+    // may come to rest (multibody_train.cpp stops them at V = 0 rather than reversing them; the
+    // contact then needs wheel_rail.creep_speed_floor), to the rounding of V0 + A τ.
+    if (free_.on ? speedAt(t) < -1e-9 : !(speedAt(t) > 0))
+      throw std::runtime_error("the car has come to a stop (speed " + std::to_string(speedAt(t)) + " m/s)");
     double f, df;
     rampAt(t, f, df);
     if (!slots_.empty()) {

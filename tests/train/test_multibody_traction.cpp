@@ -13,6 +13,8 @@
 #include <complex>
 #include <numbers>
 #include <cstdio>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "multibody_fixture.hpp"
@@ -979,4 +981,91 @@ TEST(MultibodyTraction, TorqueRippleOfTheStatorHarmonicsPeaksAtSixAndTwelveTimes
   // The stator angle in the checkpoint: restart bitwise.
   const StateArchive one = runAcrossARestart(c, 1, 0.3, 0.3), restarted = runAcrossARestart(c, 1, 0.15, 0.3);
   EXPECT_TRUE(one == restarted);
+}
+
+namespace {
+// The contact of the fixture with the creep regularisation near standstill (creep_speed_floor).
+const wr::TableVehicleContact& contactWithFloor(double floor) {
+  static std::vector<std::pair<double, std::unique_ptr<wr::TableVehicleContact>>> made;
+  for (const auto& [f, c] : made)
+    if (f == floor) return *c;
+  wr::VehicleContactConfig cc = vehicle_test::crh380aContact();
+  cc.creep_speed_floor = floor;
+  made.emplace_back(floor, std::make_unique<wr::TableVehicleContact>(cc));
+  return *made.back().second;
+}
+}  // namespace
+
+// (o) The stop. Why the multibody train could not brake below ≈ 10-14 m/s: the creepages are
+// per unit speed, so the spin's creep damping 2 f11 r0²/(V J) (≈ 5.4e4/V 1/s for this car,
+// README) grows without bound as V → 0, and Zhai's explicit rule on a first-order damping is
+// Adams–Bashforth 2, stable for λh < 1 only: with h = 0.25 ms the wheelsets' spin starts to
+// oscillate (a limit cycle bounded by the creep law's saturation) below ~11 m/s, and at rest
+// the contact met a wheelset rolling backwards (measured, by hand: slip 0.011 -> 0.09 m/s,
+// failure at V = 0.006 m/s). The fix real codes use: Kalker's creepages referred to a speed
+// floor, ξ = Δv / max(|V|, v_f) (wheel_rail.creep_speed_floor): below v_f the creep force is a
+// law in the slip velocity itself, f11 Δv / v_f (Polach's saturation on the same slip
+// velocity), bounded at rest, and λ ≤ 2 f11 r0²/(v_f J); v_f = 27 m/s gives λh ≤ 0.5 at
+// h = 0.25 ms [chosen: half the bound]. The frames stop at rest (multibody_train.cpp) and the
+// bodies' motion about rest is relative to them. The emergency brake from 90 km/h on a motor
+// car + trailer to standstill against the longitudinal train (the set-up of (g)); then 3 s at
+// rest with the brake applied: no creep drift.
+TEST(MultibodyBrake, EmergencyBrakeToStandstillAgainstTheLongitudinalTrain) {
+  const double v0 = 25.0, floor = 27.0;
+  const std::string driver = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n";
+  MultibodyTrain mb("multibody_train", trainConfig(libraryTraction("[motor, trailer]", v0, driver)), contactWithFloor(floor), fixture().straight, nullptr);
+  mb.initialize(0.0);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "formation: [motor, trailer]\ntime_step: 1.0e-3\ninitial_speed: %.17g\n"
+                "traction:\n  drive: {gear_inertia: 0.0}\n  electrical: {pantographs: [{car: 0}]}\n  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n", v0);
+  const train::LongitudinalTrainConfig lc = longitudinal(buf);
+  train::LongitudinalTrainModel lm(lc);
+  train::LongitudinalTrainState ls = lm.initialState();
+  const double x_mb0 = leadChainage(mb), x_lt0 = ls.x[0];
+  double t = 0, t_stop = -1, x_stop = 0, v_stop = 0, max_slip = 0;
+  while (t < 30.0) {
+    run(mb, t, t + 0.5);
+    for (int k = 0; k < 500; ++k) lm.step(ls, 1e-3);
+    t += 0.5;
+    for (std::size_t w = 0; w < mb.drives()->wheelsetCount(); ++w) max_slip = std::max(max_slip, std::abs(mb.drives()->wheelset(w).slip_speed));
+    if (t_stop < 0 && mb.frameSpeed() == 0.0) t_stop = t, x_stop = leadChainage(mb), v_stop = leadSpeed(mb);
+    if (t_stop > 0 && t >= t_stop + 6.0) break;
+  }
+  ASSERT_GT(t_stop, 0.0);
+  const double d_mb = leadChainage(mb) - x_mb0, d_lt = ls.x[0] - x_lt0;
+  std::printf("[figure] emergency brake 90 km/h -> standstill (creep speed floor %.0f m/s): frames at rest at %.1f s; stopping distance multibody %.3f m, "
+              "longitudinal %.3f m (%.2e); lead carbody speed at the frames' stop %.2e m/s, 6 s later %.2e m/s, its move since %.2e m; largest wheelset "
+              "slip %.4f m/s; longitudinal speed %.2e m/s\n",
+              floor, t_stop, d_mb, d_lt, (d_mb - d_lt) / d_lt, v_stop, leadSpeed(mb), leadChainage(mb) - x_stop, max_slip, ls.v[0]);
+  // The same forces on the same masses as (g), down to rest: 1e-3 of the distance, (g)'s bound
+  // (the carbodies' settling on their suspension after the stop is millimetres).
+  EXPECT_NEAR(d_mb, d_lt, 1e-3 * d_lt);
+  // At rest the frames stay stopped and the train does not creep: what moves is the release of
+  // the suspension's and car ends' deflection under the braking inertia (traction rods: 1.1 m/s²
+  // × the carbody's ~40 t over 7.9 MN/m ≈ 5.6 mm), backwards, through the held wheelsets' only
+  // yielding — the disc torque's ramp through zero spin over stop_speed, a damper of
+  // F_brake/stop_speed at the rail — an exponential relaxation (τ ≈ that damping over the
+  // suspension's stiffness, ~1-2 s), not a drift: the speed falls by more than ten times over
+  // the 6 s at rest (a creep drift under a held brake would keep its speed), and the whole
+  // move stays below 1 cm.
+  EXPECT_EQ(mb.frameSpeed(), 0.0);
+  EXPECT_LT(std::abs(leadSpeed(mb)), 0.1 * std::abs(v_stop));
+  EXPECT_LT(std::abs(leadChainage(mb) - x_stop), 1e-2);
+  // The creep regularisation costs slip, not force: the slip speed stays centimetres per second
+  // (f11 Δv / v_f = the disc's share), the wheelsets do not slide.
+  EXPECT_LT(max_slip, 0.1);
+  for (std::size_t w = 0; w < mb.drives()->wheelsetCount(); ++w) EXPECT_EQ(mb.drives()->slideFactor(w), 1.0);
+}
+
+// (o') The creep speed floor leaves runs above it bitwise unchanged (ξ = Δv / max(V, v_f) = Δv / V).
+TEST(MultibodyBrake, CreepSpeedFloorBelowTheSpeedChangesNothing) {
+  const std::string driver = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n";
+  const MultibodyTrainConfig c = trainConfig(libraryTraction("[motor]", 40.0, driver));
+  MultibodyTrain a("multibody_train", c, fixture().contact, fixture().straight, nullptr), b("multibody_train", c, contactWithFloor(27.0), fixture().straight, nullptr);
+  a.initialize(0.0), b.initialize(0.0);
+  run(a, 0.0, 0.5), run(b, 0.0, 0.5);
+  StateArchive sa, sb;
+  a.saveState(sa), b.saveState(sb);
+  EXPECT_TRUE(sa == sb);
 }
