@@ -714,6 +714,73 @@ TEST(MultibodyTraction, OnTheNetworkVoltageDropAndTheTractionLimit) {
   EXPECT_NEAR(e_net, e_train, 1e-12 * e_train);
 }
 
+// (k') Loss of contact on the network (the electro-mechanical loop, from the contact
+// state that exists: a prescribed contact_loss interval — the pantograph–catenary contact force
+// of a pantograph on a freely moving car is not available, README): the 80 kN car of (k) on the
+// network, its pantograph without contact from 0.6 to 1.0 s. While it has none: no current, and
+// the network sees no load — its pantograph node's power is 0 and the voltage there is the
+// ideal source's 27.5 kV (no current, no drop: Newton's 2.5e-5 V); the DC link carries the
+// drives for its hold-up C(U_dc² − U_min²)/(2P), then the torque falls with the torque source's
+// τ (e^(−4) after 40 ms, plus the one car step the rates lag: (f)); contact back at 1.0 s
+// reloads the network with the power the drives draw again.
+TEST(MultibodyTraction, LossOfContactOnTheNetworkLeavesItWithoutLoadAndCutsTheTorque) {
+  SupplyCase sc;
+  io::readConfig(io::ConfigTree::parse("power_supply:\n  include: library/power_2x25kv_at.yaml\n  start: 0\n  end: 20000\n"
+                                       "  line:\n    tracks: [{offset: 0}]\n    rail_earth_conductance: 0\n"
+                                       "  substations: [{name: s, chainage: 0, ideal: true, secondary_voltage: 27500}]\n"
+                                       "  load: {model: constant_power, limitation: false}\n",
+                                       vehicle_test::sourcePath("cases/test.yaml")),
+                 sc);
+  std::string s = oneMotorCar(8.0e4, "  electrical:\n    pantographs: [{car: 0}]\n    contact_loss: [{pantograph: 0, from: 1.0, to: 1.4}]\n");
+  s.replace(s.find("start: 100.0"), 12, "start: 15000.0");
+  MultibodyTrain train("multibody_train", trainConfig(s), fixture().contact, fixture().straight, nullptr);
+  power_supply::TractionPowerSupply ps("power_supply", sc.power_supply);
+  coupling::TrainOnPowerSupply link("train_supply", 1, train, ps, sc.power_supply, 0);
+  train.initialize(0.0);
+  ps.initialize(0.0);
+  const double h = 1e-3;
+  const MultibodyDrives& d = *train.drives();
+  double T0 = 0, P0 = 0, drop0 = 0, max_load = 0, max_drop = 0, max_current = 0, t_cut = -1, T_cut = 0, T_after = 0;
+  for (long k = 0; k < 1600; ++k) {
+    const double t = static_cast<double>(k) * h;
+    link.exchange(t);
+    const double T_start = d.axle(0).out.motor_torque;  // at t, before the step
+    if (k == 999) T0 = d.axle(0).out.motor_torque, P0 = train.pantographPower(0), drop0 = 27.5e3 - ps.pantographVoltage(0);
+    train.advance(t, h);
+    ps.advance(t, h);
+    // The network's solve of this step saw the train at the step's start (the exchange at t).
+    if (t >= 1.0 + h && t < 1.4) {
+      max_load = std::max(max_load, std::abs(ps.network().pantographs()[0].load.power));
+      max_drop = std::max(max_drop, 27.5e3 - ps.pantographVoltage(0));
+      max_current = std::max(max_current, d.pantographCurrent(0));
+    }
+    // The torque at the cut (the start of the step whose supply update cut the command) and 40 ms
+    // after it (the end of the step starting 39 ms later).
+    if (t_cut < 0 && d.tractionFactor() == 0.0) t_cut = t, T_cut = T_start;
+    if (t_cut > 0 && std::abs(t + h - (t_cut + 0.04)) < 0.5 * h) T_after = d.axle(0).out.motor_torque;
+  }
+  const auto& e = *d.config().electrical;
+  const double hold = e.dc_capacitance * (e.dc_voltage * e.dc_voltage - e.dc_min_voltage * e.dc_min_voltage) / (2.0 * P0);
+  std::printf("[figure] loss of contact on the network 1.0-1.4 s: network load %.3g W, largest drop %.3g V, current %.3g A during the loss; traction cut "
+              "at %.4f s (hold-up from 1.0 s: %.4f s); T/T_cut 40 ms later %.4f (e^-4 %.4f); after: P %.4g W (before %.4g W), drop %.1f V (before %.1f V)\n",
+              max_load, max_drop, max_current, t_cut, 1.0 + hold, T_after / T_cut, std::exp(-4.0), ps.network().pantographs()[0].load.power, P0,
+              27.5e3 - ps.pantographVoltage(0), drop0);
+  EXPECT_EQ(max_load, 0.0);
+  EXPECT_EQ(max_current, 0.0);
+  EXPECT_LT(std::abs(max_drop), 1e-3);
+  EXPECT_NEAR(T_cut, T0, 2e-3 * T0);  // the link carried the drives until then
+  // (f)'s bounds: the cut within one macro step before the hold-up, the fall e^(−t/τ) with the
+  // rates one car step (0.25 ms) late.
+  EXPECT_GT(t_cut, 1.0 + hold - h - 1e-3 * hold);
+  EXPECT_LE(t_cut, 1.0 + hold + 1e-3 * hold);
+  EXPECT_GE(T_after / T_cut, std::exp(-4.0) * (1.0 - 1e-3));
+  EXPECT_LE(T_after / T_cut, std::exp(-(0.04 - 2.5e-4) / 0.01) * (1.0 + 1e-3));
+  // Contact back: the network carries the train's load again (the torque is back within τ; the
+  // power and the drop 0.2 s later are those before the loss, up by the speed gained, < 3 %).
+  EXPECT_NEAR(ps.network().pantographs()[0].load.power, P0, 0.03 * P0);
+  EXPECT_NEAR(27.5e3 - ps.pantographVoltage(0), drop0, 0.03 * drop0);
+}
+
 namespace {
 // Amplitude of the axle torque of axle 0 at frequency f over [from, from + window] (whole
 // periods, sampled at the macro steps), after a run-in to `from`.
