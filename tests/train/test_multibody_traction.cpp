@@ -13,6 +13,8 @@
 #include <complex>
 #include <numbers>
 #include <cstdio>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "multibody_fixture.hpp"
@@ -712,6 +714,73 @@ TEST(MultibodyTraction, OnTheNetworkVoltageDropAndTheTractionLimit) {
   EXPECT_NEAR(e_net, e_train, 1e-12 * e_train);
 }
 
+// (k') Loss of contact on the network (the electro-mechanical loop, from the contact
+// state that exists: a prescribed contact_loss interval — the pantograph–catenary contact force
+// of a pantograph on a freely moving car is not available, README): the 80 kN car of (k) on the
+// network, its pantograph without contact from 0.6 to 1.0 s. While it has none: no current, and
+// the network sees no load — its pantograph node's power is 0 and the voltage there is the
+// ideal source's 27.5 kV (no current, no drop: Newton's 2.5e-5 V); the DC link carries the
+// drives for its hold-up C(U_dc² − U_min²)/(2P), then the torque falls with the torque source's
+// τ (e^(−4) after 40 ms, plus the one car step the rates lag: (f)); contact back at 1.0 s
+// reloads the network with the power the drives draw again.
+TEST(MultibodyTraction, LossOfContactOnTheNetworkLeavesItWithoutLoadAndCutsTheTorque) {
+  SupplyCase sc;
+  io::readConfig(io::ConfigTree::parse("power_supply:\n  include: library/power_2x25kv_at.yaml\n  start: 0\n  end: 20000\n"
+                                       "  line:\n    tracks: [{offset: 0}]\n    rail_earth_conductance: 0\n"
+                                       "  substations: [{name: s, chainage: 0, ideal: true, secondary_voltage: 27500}]\n"
+                                       "  load: {model: constant_power, limitation: false}\n",
+                                       vehicle_test::sourcePath("cases/test.yaml")),
+                 sc);
+  std::string s = oneMotorCar(8.0e4, "  electrical:\n    pantographs: [{car: 0}]\n    contact_loss: [{pantograph: 0, from: 1.0, to: 1.4}]\n");
+  s.replace(s.find("start: 100.0"), 12, "start: 15000.0");
+  MultibodyTrain train("multibody_train", trainConfig(s), fixture().contact, fixture().straight, nullptr);
+  power_supply::TractionPowerSupply ps("power_supply", sc.power_supply);
+  coupling::TrainOnPowerSupply link("train_supply", 1, train, ps, sc.power_supply, 0);
+  train.initialize(0.0);
+  ps.initialize(0.0);
+  const double h = 1e-3;
+  const MultibodyDrives& d = *train.drives();
+  double T0 = 0, P0 = 0, drop0 = 0, max_load = 0, max_drop = 0, max_current = 0, t_cut = -1, T_cut = 0, T_after = 0;
+  for (long k = 0; k < 1600; ++k) {
+    const double t = static_cast<double>(k) * h;
+    link.exchange(t);
+    const double T_start = d.axle(0).out.motor_torque;  // at t, before the step
+    if (k == 999) T0 = d.axle(0).out.motor_torque, P0 = train.pantographPower(0), drop0 = 27.5e3 - ps.pantographVoltage(0);
+    train.advance(t, h);
+    ps.advance(t, h);
+    // The network's solve of this step saw the train at the step's start (the exchange at t).
+    if (t >= 1.0 + h && t < 1.4) {
+      max_load = std::max(max_load, std::abs(ps.network().pantographs()[0].load.power));
+      max_drop = std::max(max_drop, 27.5e3 - ps.pantographVoltage(0));
+      max_current = std::max(max_current, d.pantographCurrent(0));
+    }
+    // The torque at the cut (the start of the step whose supply update cut the command) and 40 ms
+    // after it (the end of the step starting 39 ms later).
+    if (t_cut < 0 && d.tractionFactor() == 0.0) t_cut = t, T_cut = T_start;
+    if (t_cut > 0 && std::abs(t + h - (t_cut + 0.04)) < 0.5 * h) T_after = d.axle(0).out.motor_torque;
+  }
+  const auto& e = *d.config().electrical;
+  const double hold = e.dc_capacitance * (e.dc_voltage * e.dc_voltage - e.dc_min_voltage * e.dc_min_voltage) / (2.0 * P0);
+  std::printf("[figure] loss of contact on the network 1.0-1.4 s: network load %.3g W, largest drop %.3g V, current %.3g A during the loss; traction cut "
+              "at %.4f s (hold-up from 1.0 s: %.4f s); T/T_cut 40 ms later %.4f (e^-4 %.4f); after: P %.4g W (before %.4g W), drop %.1f V (before %.1f V)\n",
+              max_load, max_drop, max_current, t_cut, 1.0 + hold, T_after / T_cut, std::exp(-4.0), ps.network().pantographs()[0].load.power, P0,
+              27.5e3 - ps.pantographVoltage(0), drop0);
+  EXPECT_EQ(max_load, 0.0);
+  EXPECT_EQ(max_current, 0.0);
+  EXPECT_LT(std::abs(max_drop), 1e-3);
+  EXPECT_NEAR(T_cut, T0, 2e-3 * T0);  // the link carried the drives until then
+  // (f)'s bounds: the cut within one macro step before the hold-up, the fall e^(−t/τ) with the
+  // rates one car step (0.25 ms) late.
+  EXPECT_GT(t_cut, 1.0 + hold - h - 1e-3 * hold);
+  EXPECT_LE(t_cut, 1.0 + hold + 1e-3 * hold);
+  EXPECT_GE(T_after / T_cut, std::exp(-4.0) * (1.0 - 1e-3));
+  EXPECT_LE(T_after / T_cut, std::exp(-(0.04 - 2.5e-4) / 0.01) * (1.0 + 1e-3));
+  // Contact back: the network carries the train's load again (the torque is back within τ; the
+  // power and the drop 0.2 s later are those before the loss, up by the speed gained, < 3 %).
+  EXPECT_NEAR(ps.network().pantographs()[0].load.power, P0, 0.03 * P0);
+  EXPECT_NEAR(27.5e3 - ps.pantographVoltage(0), drop0, 0.03 * drop0);
+}
+
 namespace {
 // Amplitude of the axle torque of axle 0 at frequency f over [from, from + window] (whole
 // periods, sampled at the macro steps), after a run-in to `from`.
@@ -805,4 +874,265 @@ TEST(MultibodyBrake, RestartAndThreadsGiveBitwiseTheSameResultsWhileBraking) {
   EXPECT_TRUE(one == restarted);
   for (const auto& [key, values] : one.allReals())
     if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
+}
+
+namespace {
+// The target-speed driver's case: one motor car (four torque-source drives) under a constant
+// envelope F, Davis resistance R = a + b v + c v² on its carbody [chosen: 2 kN, 30 N s/m,
+// 3 N s²/m² — 5.6 kN at 30 m/s], from 30 m/s to a target of 30.3 m/s. The controller: notch
+// target k (v* − V) (k = speed_gain), the applied notch approaching it with the driver's 0.1 s
+// lag under the jerk's rate limit (here 20 m/s³ over 0.9 m/s²: 22/s, never reached — the
+// largest rate asked is k Δv / 0.1 s = 6/s), so the loop stays linear.
+constexpr double kTargetForce = 4.0e4, kTargetGain = 2.0, kTargetV0 = 30.0, kTargetSpeed = 30.3;
+constexpr double kDavisA = 2000.0, kDavisB = 30.0, kDavisC = 3.0;
+std::string targetSpeedCar() {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf,
+                "formation: [motor]\nspeed: %.17g\nstart: 100.0\nlongitudinal_motion: free\n"
+                "integrator: {method: zhai, step: 2.5e-4}\n"
+                "traction:\n"
+                "  car_types: [{name: motor, kind: motor, motored_axles: 4, resistance_a: %.17g, resistance_b: %.17g, resistance_c: %.17g},\n"
+                "              {name: trailer, kind: trailer}]\n"
+                "  drive: {motor_model: torque_source, torque_time_constant: 0.01, rotor_inertia: 5.0, coupling_stiffness: 2.0e5,\n"
+                "          coupling_damping: 100.0, gear_ratio: 2.379, gear_efficiency: 0.975,\n"
+                "          anti_slip: {enabled: true, slip_speed: 0.4, cut_rate: 20.0, ramp_rate: 0.5}}\n"
+                "  tractive_effort: {pieces: [{a: %.17g}]}\n"
+                "  driver: {mode: target_speed, at: [0.0], target_speed: [%.17g], speed_gain: %.17g, jerk_limit: 20.0}\n",
+                kTargetV0, kDavisA, kDavisB, kDavisC, kTargetForce, kTargetSpeed, kTargetGain);
+  return buf;
+}
+}  // namespace
+
+// (m) The target-speed driver on the multibody train. Its design, linearised about the steady
+// state (the envelope F constant here): M_eff V' = n F − R(V), τ_n n' = k (v* − V) − n, with
+// M_eff the car's mass and its rotating parts (test (a)), τ_n = 0.1 s. Steady state: the notch
+// n_s = R(v_s)/F and k (v* − v_s) F = R(v_s) — a proportional controller holds the speed
+// R(v_s)/(kF) below its target (solved here as the quadratic it is), and the tractive force is
+// the Davis resistance at v_s. About it, the characteristic polynomial
+//   τ_n M_eff s² + (M_eff + τ_n R') s + (kF + R') = 0,  R' = b + 2c v_s,
+// has two real roots (ζ > 1): no overshoot, and the error e(t) = A e^{s1 t} + B e^{s2 t} from
+// e(0) = V0 − v_s, M_eff e'(0) = F δn(0) − R' e(0) with δn(0) = −n_s (the notch starts at 0)
+// gives the settling time to 2 % of the initial error. Checked: no overshoot beyond the car's ringing, the settling time
+// against the closed form's, the speed, notch and creep force at 6 s against v_s, R/F, R(v_s).
+TEST(MultibodyDriver, TargetSpeedIsReachedAndHeldAsTheControllerDesignGives) {
+  MultibodyTrain train("multibody_train", trainConfig(targetSpeedCar()), fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const auto& dc = train.drives()->config().drive;
+  const double r0 = fixture().contact.rollingRadius(), Jw = train.car(0).model().description().bodies[3].inertia[1];
+  const double M = train.car(0).model().totalMass() + 4 * Jw / (r0 * r0) + 4 * dc.rotor_inertia * dc.gear_ratio * dc.gear_ratio * dc.gear_efficiency / (r0 * r0);
+  const double k = kTargetGain, F = kTargetForce, tau = 0.1;
+  auto R = [](double v) { return kDavisA + kDavisB * v + kDavisC * v * v; };
+  // k (v* − v) F = a + b v + c v²: c v² + (b + kF) v + a − kF v* = 0, the positive root.
+  const double qb = kDavisB + k * F, qc = kDavisA - k * F * kTargetSpeed;
+  const double vs = (-qb + std::sqrt(qb * qb - 4 * kDavisC * qc)) / (2 * kDavisC);
+  const double Rp = kDavisB + 2 * kDavisC * vs, ns = R(vs) / F;
+  const double pa = tau * M, pb = M + tau * Rp, pc = k * F + Rp, disc = pb * pb - 4 * pa * pc;
+  ASSERT_GT(disc, 0.0);  // overdamped by design
+  const double s1 = (-pb + std::sqrt(disc)) / (2 * pa), s2 = (-pb - std::sqrt(disc)) / (2 * pa);
+  // Initial conditions of the linear model: e = V − v_s, δn = n − n_s = −n_s (the notch starts at 0).
+  const double e0 = kTargetV0 - vs, de0 = (F * (0.0 - ns) - Rp * e0) / M;  // M e' = F δn − R' e
+  const double A = (de0 - s2 * e0) / (s1 - s2), B = e0 - A;
+  auto closed = [&](double t) { return A * std::exp(s1 * t) + B * std::exp(s2 * t); };
+  double t_settle_closed = 0;
+  for (double t = 0; t < 10.0; t += 1e-4)
+    if (std::abs(closed(t)) > 0.02 * std::abs(e0)) t_settle_closed = t;
+  const double h = 1e-3;
+  double overshoot = 0, t_settle = 0, worst = 0;
+  for (long n = 0; n < 6000; ++n) {
+    train.advance(static_cast<double>(n) * h, h);
+    const double t = static_cast<double>(n + 1) * h, e = train.frameSpeed() - vs;
+    overshoot = std::max(overshoot, e);
+    if (std::abs(e) > 0.02 * std::abs(e0)) t_settle = t;
+    worst = std::max(worst, std::abs(e - closed(t)));
+  }
+  double force = 0;
+  for (std::size_t a = 0; a < train.drives()->axleCount(); ++a) force += train.drives()->axle(a).creep_force;
+  std::printf("[figure] target-speed driver: v* %.4f m/s, steady v_s %.6f (closed form) / %.6f m/s (run at 6 s), notch %.6f / %.6f; "
+              "poles %.4f, %.4f 1/s; settling (2 %% of %.4f m/s) %.3f s / %.3f s (closed form); overshoot above v_s %.2e m/s; largest "
+              "difference to the closed form %.2e m/s; creep force %.2f N, Davis R(v_s) %.2f N\n",
+              kTargetSpeed, vs, train.frameSpeed(), ns, train.notch(), s1, s2, e0, t_settle, t_settle_closed, overshoot, worst, force, R(vs));
+  // Margins: the torque source's 10 ms lag and the notch's explicit update per 1 ms macro step
+  // (h/τ_n = 1 %) move the closed form's poles by ~1 %: the settling time within 2 % + 20 ms.
+  EXPECT_NEAR(t_settle, t_settle_closed, 0.02 * t_settle_closed + 0.02);
+  // No overshoot: the error approaches 0 from below; what can show above v_s is the car's
+  // ringing on the frames' speed, far below the 2 % band (1e-3 of e0 allowed).
+  EXPECT_LT(overshoot, 1e-3 * std::abs(e0));
+  EXPECT_LT(worst, 0.02 * std::abs(e0));  // the whole trace follows the linear design within its band
+  // At 6 s the error left is e^{s1 6 s} ≈ 1e-5 of e0: the steady state, to the car's ringing.
+  EXPECT_NEAR(train.frameSpeed(), vs, 1e-3 * std::abs(e0));
+  EXPECT_NEAR(train.notch(), ns, 1e-3 * ns);
+  // The tractive force at the rail is the Davis resistance at v_s (the creep forces carry it
+  // to the carbody; 0.5 %: the wheelsets' and rotors' inertia at the remaining acceleration
+  // and the suspension's ringing are far below).
+  EXPECT_NEAR(force, R(vs), 5e-3 * R(vs));
+}
+
+// (m') Restart and threads bitwise while the target-speed controller acts (the applied notch,
+// its only state, is in the checkpoint; the frames' speed it reads is too).
+TEST(MultibodyDriver, TargetSpeedRestartGivesBitwiseTheSameResults) {
+  std::string s = targetSpeedCar();
+  s.replace(s.find("formation: [motor]"), 18, "formation: [motor, trailer]\npartitions: 2");
+  const MultibodyTrainConfig c = trainConfig(s);
+  const StateArchive one = runAcrossARestart(c, 1, 0.5, 0.5), two = runAcrossARestart(c, 2, 0.5, 0.5), restarted = runAcrossARestart(c, 1, 0.25, 0.5);
+  omp_set_num_threads(1);
+  EXPECT_TRUE(one == two);
+  EXPECT_TRUE(one == restarted);
+  EXPECT_GT(one.reals("multibody_train/free_motion")[1], 0.05);  // the controller's notch is up and moving at the split
+  for (const auto& [key, values] : one.allReals())
+    if (!restarted.has(key) || restarted.reals(key) != values) std::printf("differs after the restart: %s\n", key.c_str());
+}
+
+// (n) Torque ripple at multiples of the stator frequency (traction_power.md §5: the inverter's
+// 6 f_s and 12 f_s): one motor car held at a steady speed — its Davis resistance a constant
+// 40 kN [chosen] against the constant 40 kN envelope, so once the notch is up the speed stays —
+// at 20 m/s, ripple 2 % at 6 f_s and 1 % at 12 f_s on every motor's air-gap torque. The
+// spectrum of motor 1's air-gap torque over 2 s (Hann window, sampled at 0.5 ms) has its peaks
+// at 6 f_s and 12 f_s of the closed form f_s = p ω_m/2π + f_slip from the run's mean speed:
+// ω_m = i (V + Δv)/r0 (Δv the wheelset's slip speed), f_slip = ω_slip/2π with indirect FOC's
+// ω_slip = 2 T R_r/(3 p ψ*²) at the mean torque T. The slip frequency moves the peaks by
+// 6 f_slip ≈ 3.5 Hz: checked to matter. Restart bitwise with the stator angle in the checkpoint.
+TEST(MultibodyTraction, TorqueRippleOfTheStatorHarmonicsPeaksAtSixAndTwelveTimesTheStatorFrequency) {
+  std::string s = oneMotorCar(4.0e4, "  torque_ripple: [{stator_order: 6, amplitude: 0.02}, {stator_order: 12, amplitude: 0.01}]\n");
+  s.replace(s.find("{name: motor, kind: motor, motored_axles: 4}"), 44, "{name: motor, kind: motor, motored_axles: 4, resistance_a: 4.0e4}");
+  s.replace(s.find("speed: 30.0"), 11, "speed: 20.0");
+  const MultibodyTrainConfig c = trainConfig(s);
+  MultibodyTrain train("multibody_train", c, fixture().contact, fixture().straight, nullptr);
+  train.initialize(0.0);
+  const double h = 5e-4, T = 2.0;
+  run(train, 0.0, 1.0, h);
+  const long n = std::lround(T / h);
+  std::vector<double> te(static_cast<std::size_t>(n)), tt(static_cast<std::size_t>(n));
+  double v = 0, slip = 0, torque = 0, v0 = train.frameSpeed();
+  for (long k = 0; k < n; ++k) {
+    const double t = 1.0 + static_cast<double>(k) * h;
+    train.advance(t, h);
+    const auto& ax = train.drives()->axle(0);
+    te[static_cast<std::size_t>(k)] = ax.out.motor_torque, tt[static_cast<std::size_t>(k)] = t + h;
+    v += train.frameSpeed(), slip += ax.slip_speed, torque += train.drives()->state(0)[traction::kMountedTorque];
+  }
+  v /= n, slip /= n, torque /= n;
+  const auto& dc = c.traction->drive;
+  const auto& m = dc.motor;
+  const double r0 = fixture().contact.rollingRadius();
+  const double wm = dc.gear_ratio * (v + slip) / r0, w_slip = 2.0 * torque * m.rotor_resistance / (3.0 * m.pole_pairs * m.flux_reference * m.flux_reference);
+  const double fs = (m.pole_pairs * wm + w_slip) / (2 * std::numbers::pi), fs_noslip = m.pole_pairs * wm / (2 * std::numbers::pi);
+  // Hann-windowed DFT of the torque's fluctuation, scanned in 0.01 Hz around each harmonic.
+  auto amplitude = [&](double f) {
+    std::complex<double> sum = 0;
+    double wsum = 0;
+    for (long k = 0; k < n; ++k) {
+      const double w = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n - 1));
+      sum += w * (te[static_cast<std::size_t>(k)] - torque) * std::exp(std::complex<double>(0.0, -2 * std::numbers::pi * f * tt[static_cast<std::size_t>(k)]));
+      wsum += w;
+    }
+    return 2.0 * std::abs(sum) / wsum;
+  };
+  for (int order : {6, 12}) {
+    double f_peak = 0, a_peak = 0;
+    for (double f = order * fs - 10.0; f <= order * fs + 10.0; f += 0.01) {
+      const double a = amplitude(f);
+      if (a > a_peak) a_peak = a, f_peak = f;
+    }
+    const double share = order == 6 ? 0.02 : 0.01;
+    std::printf("[figure] stator harmonic %d: spectrum peak %.2f Hz, %.2f N m; closed form %d f_s = %.2f Hz (%d p f_m without the slip %.2f Hz), "
+                "a T = %.2f N m; V %.4f m/s (drift %.1e over the window), wheel slip %.4f m/s, T %.1f N m\n",
+                order, f_peak, a_peak, order, order * fs, order, order * fs_noslip, share * torque, v, train.frameSpeed() - v0, slip, torque);
+    // The peak within 0.05 Hz: the steady speed moves 6 f_s by < 0.01 Hz over the window (drift
+    // printed), the Hann window's peak of a steady tone is unbiased to a 0.01 Hz scan.
+    EXPECT_NEAR(f_peak, order * fs, 0.05);
+    EXPECT_GT(std::abs(order * (fs - fs_noslip)), 20 * 0.05);  // the slip term matters at this check's resolution
+    // The amplitude: the ripple's share of the air-gap torque (the Hann window's scalloping at a
+    // 0.01 Hz scan is < 1e-4; the other harmonic's leakage 0.1 %): 1 %.
+    EXPECT_NEAR(a_peak, share * torque, 0.01 * share * torque);
+  }
+  // The stator angle in the checkpoint: restart bitwise.
+  const StateArchive one = runAcrossARestart(c, 1, 0.3, 0.3), restarted = runAcrossARestart(c, 1, 0.15, 0.3);
+  EXPECT_TRUE(one == restarted);
+}
+
+namespace {
+// The contact of the fixture with the creep regularisation near standstill (creep_speed_floor).
+const wr::TableVehicleContact& contactWithFloor(double floor) {
+  static std::vector<std::pair<double, std::unique_ptr<wr::TableVehicleContact>>> made;
+  for (const auto& [f, c] : made)
+    if (f == floor) return *c;
+  wr::VehicleContactConfig cc = vehicle_test::crh380aContact();
+  cc.creep_speed_floor = floor;
+  made.emplace_back(floor, std::make_unique<wr::TableVehicleContact>(cc));
+  return *made.back().second;
+}
+}  // namespace
+
+// (o) The stop. Why the multibody train could not brake below ≈ 10-14 m/s: the creepages are
+// per unit speed, so the spin's creep damping 2 f11 r0²/(V J) (≈ 5.4e4/V 1/s for this car,
+// README) grows without bound as V → 0, and Zhai's explicit rule on a first-order damping is
+// Adams–Bashforth 2, stable for λh < 1 only: with h = 0.25 ms the wheelsets' spin starts to
+// oscillate (a limit cycle bounded by the creep law's saturation) below ~11 m/s, and at rest
+// the contact met a wheelset rolling backwards (measured, by hand: slip 0.011 -> 0.09 m/s,
+// failure at V = 0.006 m/s). The fix real codes use: Kalker's creepages referred to a speed
+// floor, ξ = Δv / max(|V|, v_f) (wheel_rail.creep_speed_floor): below v_f the creep force is a
+// law in the slip velocity itself, f11 Δv / v_f (Polach's saturation on the same slip
+// velocity), bounded at rest, and λ ≤ 2 f11 r0²/(v_f J); v_f = 27 m/s gives λh ≤ 0.5 at
+// h = 0.25 ms [chosen: half the bound]. The frames stop at rest (multibody_train.cpp) and the
+// bodies' motion about rest is relative to them. The emergency brake from 90 km/h on a motor
+// car + trailer to standstill against the longitudinal train (the set-up of (g)); then 3 s at
+// rest with the brake applied: no creep drift.
+TEST(MultibodyBrake, EmergencyBrakeToStandstillAgainstTheLongitudinalTrain) {
+  const double v0 = 25.0, floor = 27.0;
+  const std::string driver = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n";
+  MultibodyTrain mb("multibody_train", trainConfig(libraryTraction("[motor, trailer]", v0, driver)), contactWithFloor(floor), fixture().straight, nullptr);
+  mb.initialize(0.0);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "formation: [motor, trailer]\ntime_step: 1.0e-3\ninitial_speed: %.17g\n"
+                "traction:\n  drive: {gear_inertia: 0.0}\n  electrical: {pantographs: [{car: 0}]}\n  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n", v0);
+  const train::LongitudinalTrainConfig lc = longitudinal(buf);
+  train::LongitudinalTrainModel lm(lc);
+  train::LongitudinalTrainState ls = lm.initialState();
+  const double x_mb0 = leadChainage(mb), x_lt0 = ls.x[0];
+  double t = 0, t_stop = -1, x_stop = 0, v_stop = 0, max_slip = 0;
+  while (t < 30.0) {
+    run(mb, t, t + 0.5);
+    for (int k = 0; k < 500; ++k) lm.step(ls, 1e-3);
+    t += 0.5;
+    for (std::size_t w = 0; w < mb.drives()->wheelsetCount(); ++w) max_slip = std::max(max_slip, std::abs(mb.drives()->wheelset(w).slip_speed));
+    if (t_stop < 0 && mb.frameSpeed() == 0.0) t_stop = t, x_stop = leadChainage(mb), v_stop = leadSpeed(mb);
+    if (t_stop > 0 && t >= t_stop + 6.0) break;
+  }
+  ASSERT_GT(t_stop, 0.0);
+  const double d_mb = leadChainage(mb) - x_mb0, d_lt = ls.x[0] - x_lt0;
+  std::printf("[figure] emergency brake 90 km/h -> standstill (creep speed floor %.0f m/s): frames at rest at %.1f s; stopping distance multibody %.3f m, "
+              "longitudinal %.3f m (%.2e); lead carbody speed at the frames' stop %.2e m/s, 6 s later %.2e m/s, its move since %.2e m; largest wheelset "
+              "slip %.4f m/s; longitudinal speed %.2e m/s\n",
+              floor, t_stop, d_mb, d_lt, (d_mb - d_lt) / d_lt, v_stop, leadSpeed(mb), leadChainage(mb) - x_stop, max_slip, ls.v[0]);
+  // The same forces on the same masses as (g), down to rest: 1e-3 of the distance, (g)'s bound
+  // (the carbodies' settling on their suspension after the stop is millimetres).
+  EXPECT_NEAR(d_mb, d_lt, 1e-3 * d_lt);
+  // At rest the frames stay stopped and the train does not creep: what moves is the release of
+  // the suspension's and car ends' deflection under the braking inertia (traction rods: 1.1 m/s²
+  // × the carbody's ~40 t over 7.9 MN/m ≈ 5.6 mm), backwards, through the held wheelsets' only
+  // yielding — the disc torque's ramp through zero spin over stop_speed, a damper of
+  // F_brake/stop_speed at the rail — an exponential relaxation (τ ≈ that damping over the
+  // suspension's stiffness, ~1-2 s), not a drift: the speed falls by more than ten times over
+  // the 6 s at rest (a creep drift under a held brake would keep its speed), and the whole
+  // move stays below 1 cm.
+  EXPECT_EQ(mb.frameSpeed(), 0.0);
+  EXPECT_LT(std::abs(leadSpeed(mb)), 0.1 * std::abs(v_stop));
+  EXPECT_LT(std::abs(leadChainage(mb) - x_stop), 1e-2);
+  // The creep regularisation costs slip, not force: the slip speed stays centimetres per second
+  // (f11 Δv / v_f = the disc's share), the wheelsets do not slide.
+  EXPECT_LT(max_slip, 0.1);
+  for (std::size_t w = 0; w < mb.drives()->wheelsetCount(); ++w) EXPECT_EQ(mb.drives()->slideFactor(w), 1.0);
+}
+
+// (o') The creep speed floor leaves runs above it bitwise unchanged (ξ = Δv / max(V, v_f) = Δv / V).
+TEST(MultibodyBrake, CreepSpeedFloorBelowTheSpeedChangesNothing) {
+  const std::string driver = "  driver: {mode: notch_time, at: [0.0], notch: [0.0], emergency_time: 0.0}\n";
+  const MultibodyTrainConfig c = trainConfig(libraryTraction("[motor]", 40.0, driver));
+  MultibodyTrain a("multibody_train", c, fixture().contact, fixture().straight, nullptr), b("multibody_train", c, contactWithFloor(27.0), fixture().straight, nullptr);
+  a.initialize(0.0), b.initialize(0.0);
+  run(a, 0.0, 0.5), run(b, 0.0, 0.5);
+  StateArchive sa, sb;
+  a.saveState(sa), b.saveState(sb);
+  EXPECT_TRUE(sa == sb);
 }
