@@ -331,6 +331,8 @@ class Run {
     // restart continues their accumulators from the checkpoint and writes them at its end).
     if (code == 0 && sim_.lineStatistics())
       for (const auto& t : sim_.lineStatistics()->tables()) results_->writeTable(t.spec, t.values, t.rows);
+    if (code == 0 && sim_.structureStatistics())
+      for (const auto& t : sim_.structureStatistics()->tables()) results_->writeTable(t.spec, t.values, t.rows);
     if (stop) {
       results_->setAttribute("stopped_by", stop->kind);
       results_->setAttribute("stop_message", stop->message);

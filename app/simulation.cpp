@@ -56,6 +56,39 @@ SchedulerSettings schedulerSettings(const CaseConfig& c, int threads) {
   if (p.field_every > 0) s.observation_steps = std::gcd(s.observation_steps, std::gcd(p.field_every, p.field_first));
   return s;
 }
+
+// The structures' long-run statistics (issue 19): contact force per tension section, km and line
+// section for every pantograph under the catenary; deck maxima per span of the viaduct (the
+// moving-load deck, or the track structure's girders under their span window). Null when the run
+// has neither, or when the output rate cannot carry the contact-force low-pass (the report then
+// refuses the evaluation too).
+std::unique_ptr<line::StructureStatistics> makeStructureStatistics(const CaseConfig& c, bool track_on_viaduct, bool bare_deck) {
+  line::StructureStatisticsSettings st;
+  st.sample_rate = 1.0 / c.output.interval;
+  if (c.line) st.line_sections = c.line->sections;
+  if (c.catenary && !c.pantographs.empty() && st.sample_rate > 2.0 * c.current_collection.lowpass) {
+    const catenary::CatenaryConfig& k = *c.catenary;
+    for (const auto& p : c.pantographs) st.pantographs.push_back(p.name);
+    st.contact_lowpass = c.current_collection.lowpass;
+    const auto [first, last] = k.supportRange();
+    // Tension sections meet at the middle of their overlap, where the strip passes from one
+    // contact wire to the next.
+    st.tension_bounds.push_back(first);
+    for (std::size_t i = 0; i + 1 < k.sections.size(); ++i)
+      st.tension_bounds.push_back(k.sections[i + 1].start + 0.5 * k.sections[i].overlap.spans * k.typical_span.length);
+    st.tension_bounds.push_back(last);
+    st.km_first = first, st.km_last = last;
+  }
+  if (c.bridge && (track_on_viaduct || bare_deck)) {
+    st.deck = track_on_viaduct ? "track_structure/" : "bridge/";
+    st.span_window = track_on_viaduct;
+    double x = c.bridge->start;
+    st.span_bounds.push_back(x);
+    for (double span : c.bridge->spans) st.span_bounds.push_back(x += span);
+  }
+  if (st.pantographs.empty() && st.deck.empty()) return nullptr;
+  return std::make_unique<line::StructureStatistics>(std::move(st));
+}
 }  // namespace
 
 Simulation::~Simulation() {
@@ -279,6 +312,7 @@ Simulation::Simulation(const CaseConfig& config, int threads)
       scheduler_.add(*train_supply_);
     }
   }
+  structure_statistics_ = makeStructureStatistics(config_, track_ && config_.bridge, bridge_ != nullptr);
   if (config_.fsi) {
     // Fluid-structure co-simulation (coupling/fsi, docs/fsi.md): the fluid side is owned by the
     // coupling's window loop, not by the scheduler. Added last, so that it is the last coupling
@@ -378,9 +412,15 @@ double Simulation::leadChainage() const {
   return 0.0;
 }
 
+OutputRecorder& Simulation::statisticsChain(OutputRecorder& results) {
+  OutputRecorder* head = &results;
+  if (statistics_) statistics_->bind(*head), head = statistics_.get();
+  if (structure_statistics_) structure_statistics_->bind(*head), head = structure_statistics_.get();
+  return *head;
+}
+
 void Simulation::declareOutputs(OutputRecorder& results) {
-  if (statistics_) statistics_->bind(results);
-  DivergedRowCheck out(statistics_ ? static_cast<OutputRecorder&>(*statistics_) : results, series_paths_);
+  DivergedRowCheck out(statisticsChain(results), series_paths_);
   time_series_ = out.declare({"time", "s", "Simulated time of each output row", {"t"}});
   for (Component* c : scheduler_.components()) c->declareOutputs(out);
   if (aero_loads_) aero_loads_->declareOutputs(out);
@@ -398,12 +438,10 @@ void Simulation::declareOutputs(OutputRecorder& results) {
 }
 
 void Simulation::recordOutputs(OutputRecorder& results) {
-  if (statistics_) {
-    statistics_->bind(results);
-    statistics_->beginRow(scheduler_.time(), leadChainage());
-  }
-  DivergedRowCheck out(statistics_ ? static_cast<OutputRecorder&>(*statistics_) : results, series_paths_);
+  if (statistics_) statistics_->beginRow(scheduler_.time(), leadChainage());
+  DivergedRowCheck out(statisticsChain(results), series_paths_);
   recordRows(out);
+  if (structure_statistics_) structure_statistics_->endRow(scheduler_.time());
   if (out.bad() >= 0) {
     const std::string& path = series_paths_.at(out.bad());
     throw SolverError(path.substr(0, path.find('/')), scheduler_.time(), 0,

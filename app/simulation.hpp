@@ -25,6 +25,7 @@
 #include "subsystems/bridge/viaduct.hpp"
 #include "subsystems/catenary/catenary.hpp"
 #include "subsystems/line/line_statistics.hpp"
+#include "subsystems/line/section_statistics.hpp"
 #include "subsystems/moving_loads/moving_load_train.hpp"
 #include "subsystems/moving_loads/moving_sprung_masses.hpp"
 #include "subsystems/pantograph/pantograph.hpp"
@@ -67,11 +68,16 @@ class Simulation {
   // The per-km / per-section statistics of the cars (subsystems/line/line_statistics.hpp), or
   // nullptr without cars; its accumulators go into every checkpoint (saveStatistics/loadStatistics).
   const line::LineStatistics* lineStatistics() const { return statistics_.get(); }
+  // The contact force per tension section / km / line section and the deck's maxima per span
+  // (subsystems/line/section_statistics.hpp), or nullptr without a catenary or a deck.
+  const line::StructureStatistics* structureStatistics() const { return structure_statistics_.get(); }
   void saveStatistics(StateArchive& a) const {
     if (statistics_) statistics_->save(a);
+    if (structure_statistics_) structure_statistics_->save(a);
   }
   void loadStatistics(const StateArchive& a) {
     if (statistics_) statistics_->load(a);
+    if (structure_statistics_) structure_statistics_->load(a);
   }
   // The case's wind field (from wind:), or nullptr.
   const wind::WindField* windField() const { return wind_.get(); }
@@ -123,6 +129,10 @@ class Simulation {
   std::unique_ptr<line::Alignment> alignment_;
   std::unique_ptr<line::TrackIrregularity> irregularity_;
   std::unique_ptr<line::LineStatistics> statistics_;
+  std::unique_ptr<line::StructureStatistics> structure_statistics_;
+  // The recorder the components' rows go to first: the structures' statistics, the cars' (which
+  // may drop rows outside the asked series window), the results.
+  OutputRecorder& statisticsChain(OutputRecorder& results);
   std::unique_ptr<line::FrictionZones> friction_zones_;  // the line's adhesion zones under the cars' wheelsets
   double leadChainage() const;
   std::unique_ptr<wheel_rail::TableVehicleContact> wheel_rail_;
