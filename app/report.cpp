@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -24,6 +25,7 @@ namespace hstsim::app {
 namespace {
 constexpr double kDeckAccelerationCutoffHz = 30.0;  // EN 1990 A2.4.4.2.1: frequencies up to 30 Hz
 constexpr double kBallastlessLimit = 5.0;          // m/s², EN 1990 A2.4.4.2.1 (direct fastened track)
+constexpr double kBallastedLimit = 3.5;            // m/s², EN 1990 A2.4.4.2.1 (ballasted track)
 
 double maxAbs(const Eigen::VectorXd& x) { return x.size() ? x.cwiseAbs().maxCoeff() : 0.0; }
 }  // namespace
@@ -630,6 +632,80 @@ nlohmann::json lineStatistics(const io::ResultsReader& r, bool sections) {
 }
 }  // namespace
 
+namespace {
+// A table of the results (statistics/...), one object per row, its columns by name.
+nlohmann::json tableRows(const io::ResultsReader& r, const std::string& path) {
+  const Eigen::MatrixXd m = r.read(path);
+  const std::vector<std::string> cols = r.columns(path);
+  nlohmann::json list = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::json row = nlohmann::json::object();
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const double v = m(i, static_cast<Eigen::Index>(c));
+      row[cols[c]] = std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+    }
+    list.push_back(std::move(row));
+  }
+  return list;
+}
+
+// The structures' statistics of subsystems/line/section_statistics.hpp: the tables' rows, their
+// limits, and the worst span / tension section against them. pantograph_speeds: m/s, by the
+// tables' pantograph index (the EN 50367 mean-force limit depends on the speed).
+nlohmann::json structureStatistics(const io::ResultsReader& r, const std::function<bool(const std::string&)>& table,
+                                   const std::vector<double>& pantograph_speeds) {
+  nlohmann::json out = nlohmann::json::object();
+  if (table("statistics/per_span")) {
+    nlohmann::json spans = tableRows(r, "statistics/per_span");
+    nlohmann::json worst = nullptr;
+    double worst_a = -1;
+    for (auto& row : spans) {
+      const double a = row["acc_filtered_max"].get<double>();
+      row["acc_ok"] = a <= kBallastlessLimit;
+      if (a > worst_a) worst_a = a, worst = row;
+    }
+    out["per_span"] = spans;
+    out["deck_limits"] = {{"acc_filtered_max", kBallastlessLimit},
+                          {"acc_filtered_max_ballasted", kBallastedLimit},
+                          {"source", "EN 1990 A2.4.4.2.1: deck vertical acceleration <= 5 m/s^2 direct fastened track, <= 3.5 m/s^2 ballasted, "
+                                     "frequencies up to 30 Hz [recall, coupled_system.md section 5]; the slab track and the moving-load deck use 5 m/s^2"}};
+    if (!worst.is_null()) out["worst_span"] = {{"span", worst["span"]}, {"from", worst["from"]}, {"to", worst["to"]}, {"acc_filtered_max", worst_a},
+                                                {"limit", kBallastlessLimit}, {"ratio", worst_a / kBallastlessLimit}, {"ok", worst_a <= kBallastlessLimit}};
+  }
+  // EN 50367 (AC lines, the sheet pantograph_catenary.md section 3 [seen]): Fm <= 0.00097 v^2 + 70 N,
+  // v in km/h; Fm - 3 sigma > 0 (no statistical loss of contact) and sigma <= 0.3 Fm as the
+  // common quality criteria [recall].
+  auto contact = [&](nlohmann::json rows) {
+    for (auto& row : rows) {
+      const auto p = static_cast<std::size_t>(row["pantograph"].get<double>());
+      const double v = p < pantograph_speeds.size() ? pantograph_speeds[p] : 0.0, fm = row["mean"].get<double>();
+      const double limit = 0.00097 * std::pow(3.6 * v, 2) + 70.0;
+      row["en50367_mean_limit"] = limit;
+      row["mean_ok"] = fm <= limit;
+      row["stat_min_ok"] = row["stat_min"].get<double>() > 0.0;
+      row["std_ok"] = row["std"].get<double>() <= 0.3 * fm;
+    }
+    return rows;
+  };
+  const std::array<std::pair<const char*, const char*>, 3> contact_tables{{{"contact_per_tension_section", "statistics/contact_per_tension_section"},
+                                                                          {"contact_per_km", "statistics/contact_per_km"},
+                                                                          {"contact_per_section", "statistics/contact_per_section"}}};
+  for (const auto& [key, path] : contact_tables)
+    if (table(path)) out[key] = contact(tableRows(r, path));
+  if (out.contains("contact_per_tension_section")) {
+    // The worst section: the smallest Fm - 3 sigma (nearest a statistical loss of contact).
+    const nlohmann::json* worst = nullptr;
+    for (const auto& row : out["contact_per_tension_section"])
+      if (!worst || row["stat_min"].get<double>() < (*worst)["stat_min"].get<double>()) worst = &row;
+    if (worst) out["worst_tension_section"] = *worst;
+    out["contact_limits"] = {{"source",
+                              "EN 50367 (AC): Fm <= 0.00097 v^2 + 70 N, v in km/h [seen]; Fm - 3 sigma > 0 and sigma <= 0.3 Fm, common quality criteria [recall] "
+                              "(pantograph_catenary.md section 3); the force low-passed as the report's pantographs evaluation (20 Hz zero phase)"}};
+  }
+  return out;
+}
+}  // namespace
+
 nlohmann::json buildReport(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such results file");
   const io::ResultsReader r(path);
@@ -773,6 +849,15 @@ nlohmann::json buildReport(const std::filesystem::path& path) {
     }
   };
   if (table("statistics/per_km")) j["line_statistics"] = lineStatistics(r, table("statistics/per_section"));
+  if (table("statistics/per_span") || table("statistics/contact_per_km")) {
+    std::vector<double> speeds;
+    if (r.hasAttribute("effective_case")) {
+      CaseConfig cfg;
+      io::readConfig(io::ConfigTree::parse(attr("effective_case"), path.string() + ":effective_case"), cfg);
+      for (const auto& pc : cfg.pantographs) speeds.push_back(pc.speed);
+    }
+    j["structure_statistics"] = structureStatistics(r, table, speeds);
+  }
   if (has("longitudinal_train/car_speed")) j["longitudinal_train"] = longitudinalTrain(r);
   if (has("power_supply/substation_active_power")) j["power_supply"] = powerSupply(r);
   return j;
@@ -982,6 +1067,28 @@ std::string formatReport(const nlohmann::json& j) {
       worst(key, v, km, car);
       std::snprintf(line, sizeof line, "  %-26s %10.4g at km %.0f, car %d\n", label, v, km / 1000.0, car + 1);
       o << line;
+    }
+  }
+  if (j.contains("structure_statistics")) {
+    const auto& ss = j["structure_statistics"];
+    if (ss.contains("worst_span")) {
+      const auto& w = ss["worst_span"];
+      std::snprintf(line, sizeof line, "deck per span (statistics/per_span, %zu spans): worst span %d [%.1f, %.1f] m, acceleration <=30 Hz %.3f m/s2 / limit %.1f%s\n",
+                    ss["per_span"].size(), static_cast<int>(w["span"].get<double>()), w["from"].get<double>(), w["to"].get<double>(),
+                    w["acc_filtered_max"].get<double>(), w["limit"].get<double>(), w["ok"].get<bool>() ? "" : "  EXCEEDED");
+      o << line;
+    }
+    if (ss.contains("contact_per_tension_section")) {
+      o << "contact force per tension section (statistics/contact_per_tension_section; 20 Hz low-pass):\n"
+           "  section  pantograph   from [m]     to [m]   Fm [N] (limit)    sigma   Fm-3s   Fm+3s     max     min  loss [%]\n";
+      for (const auto& row : ss["contact_per_tension_section"]) {
+        std::snprintf(line, sizeof line, "  %7.0f  %10.0f  %9.1f  %9.1f  %6.1f (%5.1f)  %7.1f  %6.1f  %6.1f  %6.1f  %6.1f  %8.2f%s\n", row["tension_section"].get<double>(),
+                      row["pantograph"].get<double>() + 1, row["from"].get<double>(), row["to"].get<double>(), row["mean"].get<double>(),
+                      row["en50367_mean_limit"].get<double>(), row["std"].get<double>(), row["stat_min"].get<double>(), row["stat_max"].get<double>(),
+                      row["max"].get<double>(), row["min"].get<double>(), row["loss_of_contact_pct"].get<double>(),
+                      row["mean_ok"].get<bool>() && row["stat_min_ok"].get<bool>() ? "" : "  LIMIT");
+        o << line;
+      }
     }
   }
   return o.str();
