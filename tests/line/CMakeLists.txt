@@ -7,3 +7,8 @@ hstsim_add_gtest(test_alignment
   SOURCES test_alignment.cpp
   LIBS hstsim_subsystems hstsim_io
   LABELS unit)
+
+hstsim_add_gtest(test_delayed_fir
+  SOURCES test_delayed_fir.cpp
+  LIBS hstsim_subsystems hstsim_io
+  LABELS unit)
