@@ -1,5 +1,5 @@
 hstsim_add_gtest(test_cli
-  SOURCES test_cli.cpp test_report.cpp test_line.cpp
+  SOURCES test_cli.cpp test_report.cpp test_line.cpp test_section_statistics.cpp
   LIBS hstsim_app
   LABELS unit)
 target_compile_definitions(test_cli PRIVATE
