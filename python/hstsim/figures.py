@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 
 from . import stats  # noqa: E402
 
-FIGURES = ("contact_force", "running_safety", "bridge", "track", "irregularity", "line_statistics")
+FIGURES = ("contact_force", "running_safety", "bridge", "track", "irregularity", "line_statistics", "structure_statistics")
 
 
 def _report(run):
@@ -56,6 +56,8 @@ def available(run) -> list[str]:
         out.append("irregularity")
     if "statistics/per_km" in run.tables:
         out.append("line_statistics")
+    if "statistics/per_span" in run.tables or "statistics/contact_per_tension_section" in run.tables:
+        out.append("structure_statistics")
     return out
 
 
@@ -351,8 +353,57 @@ def line_statistics(run, outdir: Path, report=None) -> list[Path]:
     return [_save(fig, outdir / "line_statistics.png")]
 
 
+# --- structures' statistics ---------------------------------------------------------------
+def structure_statistics(run, outdir: Path, report=None) -> list[Path]:
+    """Deck maxima per span against chainage (the 30 Hz low-passed vertical acceleration with the
+    EN 1990 A2 limit, the raw one, the midspan deflection) and the contact force per tension
+    section (Fm, Fm +/- 3 sigma, max, min with the EN 50367 mean limit and zero)."""
+    out = []
+    if "statistics/per_span" in run.tables:
+        df = stats.structure_statistics(run, "per_span")
+        mid = 0.5 * (df["from"] + df["to"])
+        fig, axes = plt.subplots(2, 1, figsize=(10, 5.5), sharex=True)
+        axes[0].bar(mid, df["acc_filtered_max"], width=0.8 * (df["to"] - df["from"]), label="max |a_z|, 30 Hz low-pass")
+        axes[0].plot(mid, df["acc_max"], "k.", ms=4, label="max |a_z| raw")
+        axes[0].axhline(stats.DECK_ACCELERATION_LIMIT, color="r", ls="--", lw=1, label="EN 1990 A2: 5 m/s² (direct fastening)")
+        axes[0].axhline(stats.DECK_ACCELERATION_LIMIT_BALLASTED, color="r", ls=":", lw=1, label="3.5 m/s² (ballasted)")
+        axes[0].set_ylabel("deck acceleration [m/s²]")
+        axes[0].legend(fontsize=7)
+        axes[1].bar(mid, 1e3 * df["deflection_max"], width=0.8 * (df["to"] - df["from"]), color="tab:green")
+        axes[1].set_ylabel("max deflection [mm]")
+        axes[1].set_xlabel("chainage [m] (each span's bar over its length; spans while modelled)")
+        for ax in axes:
+            ax.grid(alpha=0.3)
+        fig.suptitle(_title(run, "deck maxima per span (statistics/per_span)"), fontsize=9)
+        fig.tight_layout()
+        out.append(_save(fig, outdir / "deck_per_span.png"))
+    if "statistics/contact_per_tension_section" in run.tables:
+        df = stats.structure_statistics(run, "contact_per_tension_section")
+        speeds = {p.get("name"): p.get("speed_m_s") for p in (report or {}).get("pantographs", [])}
+        fig, ax = plt.subplots(figsize=(10, 4))
+        for name, d in df.groupby("pantograph_name"):
+            mid = 0.5 * (d["from"] + d["to"])
+            ax.errorbar(mid, d["mean"], yerr=3 * d["std"], fmt="o", capsize=4, label=f"{name}: Fm ± 3σ")
+            ax.plot(mid, d["max"], "v", ms=4, color="0.4")
+            ax.plot(mid, d["min"], "^", ms=4, color="0.4")
+            if speeds.get(name):
+                ax.axhline(stats.en50367_mean_limit(speeds[name]), color="r", ls="--", lw=1, label=f"EN 50367 Fm limit ({name})")
+        for b in sorted(set(df["from"]) | set(df["to"])):
+            ax.axvline(b, color="0.8", lw=0.6)
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.set_xlabel("chainage [m] (tension sections: from the middle of one overlap to the next)")
+        ax.set_ylabel("contact force [N] (20 Hz low-pass)")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+        fig.suptitle(_title(run, "contact force per tension section (triangles: max, min)"), fontsize=9)
+        fig.tight_layout()
+        out.append(_save(fig, outdir / "contact_per_tension_section.png"))
+    return out
+
+
 _DRAW = {"contact_force": contact_force, "running_safety": running_safety, "bridge": bridge, "track": track,
-         "irregularity": irregularity, "line_statistics": line_statistics}
+         "irregularity": irregularity, "line_statistics": line_statistics,
+         "structure_statistics": structure_statistics}
 
 
 def draw(run, what=None, outdir=None) -> list[Path]:

@@ -191,3 +191,48 @@ def split_statistics(folder) -> pd.DataFrame:
     df["car"] = df["car"].astype(int)
     df["piece"] = df["piece"].astype(int)
     return df
+
+
+# The structures' tables (subsystems/line/section_statistics.hpp) and their columns' units.
+STRUCTURE_TABLES = ("per_span", "contact_per_tension_section", "contact_per_km", "contact_per_section")
+_STRUCTURE_UNITS = {
+    "span": "-", "tension_section": "-", "km": "km", "section": "-", "pantograph": "-", "samples": "-",
+    "from": "m", "to": "m", "deflection_max": "m", "deflection_time": "s", "uplift_max": "m", "lateral_max": "m",
+    "acc_max": "m/s^2", "acc_time": "s", "acc_filtered_max": "m/s^2", "acc_filtered_time": "s", "lateral_acc_max": "m/s^2",
+    "mean": "N", "std": "N", "stat_max": "N", "stat_min": "N", "max": "N", "min": "N", "loss_of_contact_pct": "%",
+}
+# EN 1990 A2.4.4.2.1 deck vertical acceleration (<= 30 Hz) limits [recall, coupled_system.md §5]:
+# the report's structure_statistics.deck_limits.
+DECK_ACCELERATION_LIMIT = 5.0  # m/s^2, direct fastened (slab) track
+DECK_ACCELERATION_LIMIT_BALLASTED = 3.5  # m/s^2
+
+
+def en50367_mean_limit(speed_m_s: float) -> float:
+    """EN 50367 (AC lines) mean contact force limit, N: 0.00097 v^2 + 70 with v in km/h."""
+    return 0.00097 * (3.6 * speed_m_s) ** 2 + 70.0
+
+
+def structure_statistics(run, kind: str = "contact_per_tension_section") -> pd.DataFrame:
+    """A table of the structures' statistics the run computed online: "per_span" (deck maxima at
+    each span's midspan), "contact_per_tension_section", "contact_per_km" or "contact_per_section"
+    (the pantographs' low-passed contact force: samples, mean, std, stat_max/min = mean +/- 3 std,
+    max, min, loss_of_contact_pct). Every column of statistics/<kind>; a contact table adds
+    pantograph_name. Units per column in .attrs["units"] (SI), the table's in .attrs["unit"]."""
+    if kind not in STRUCTURE_TABLES:
+        raise KeyError(f"{kind!r}: not one of {STRUCTURE_TABLES}")
+    name = f"statistics/{kind}"
+    if name not in run.tables:
+        raise KeyError(f"{run.results}: no table {name!r} (a run with a catenary or a viaduct writes it when it ends)")
+    df = pd.DataFrame(run.array(name), columns=run.columns(name))
+    for c in ("span", "tension_section", "section", "pantograph", "samples"):
+        if c in df:
+            df[c] = df[c].astype(int)
+    if "pantograph" in df:
+        # The table's description names them in the case's order: "Pantographs: 0 = a, 1 = b".
+        desc = run.description(name)
+        listed = desc.split("Pantographs: ", 1)[1] if "Pantographs: " in desc else ""
+        pans = dict(item.split(" = ", 1) for item in listed.split(", ") if " = " in item)
+        df["pantograph_name"] = [pans.get(str(p), str(p)) for p in df["pantograph"]]
+    df.attrs.update(dataset=name, unit=run.unit(name), description=run.description(name),
+                    units={c: _STRUCTURE_UNITS.get(c, "-") for c in df.columns})
+    return df

@@ -13,10 +13,10 @@ from hstsim import figures
 PYTHON_DIR = Path(__file__).resolve().parents[1]
 
 EXPECTED = {
-    "quickstart": ["bridge"],
+    "quickstart": ["bridge", "structure_statistics"],
     "vehicle": ["running_safety", "irregularity", "line_statistics"],
-    "train_track_bridge": ["running_safety", "bridge", "track", "irregularity", "line_statistics"],
-    "pantograph": ["contact_force"],
+    "train_track_bridge": ["running_safety", "bridge", "track", "irregularity", "line_statistics", "structure_statistics"],
+    "pantograph": ["contact_force", "structure_statistics"],
 }
 
 
@@ -42,6 +42,10 @@ def test_plot_cli_writes_the_available_figures(run_dirs, hstsim_bin, tmp_path, n
     for w in EXPECTED[name]:
         if w == "running_safety":
             expected += [f"running_safety_{c.replace('/', '_')}.png" for c in run.cars()]
+        elif w == "structure_statistics":  # one figure per table the run has
+            expected += [f for t, f in (("statistics/per_span", "deck_per_span.png"),
+                                        ("statistics/contact_per_tension_section", "contact_per_tension_section.png"))
+                         if t in run.tables]
         else:
             expected.append(f"{w}.png")
     assert sorted(x.name for x in written) == sorted(expected)
@@ -65,5 +69,6 @@ def test_plot_cli_what_and_errors(run_dirs, hstsim_bin, tmp_path):
 
 def test_draw_default_folder(run_dirs, hstsim_bin):
     run = hstsim.open_run(run_dirs("quickstart"), binary=hstsim_bin)
-    (path,) = figures.draw(run)
-    assert path == run.folder / "figures" / "bridge.png" and is_png(path)
+    paths = figures.draw(run)
+    assert paths == [run.folder / "figures" / "bridge.png", run.folder / "figures" / "deck_per_span.png"]
+    assert all(is_png(p) for p in paths)
