@@ -198,7 +198,7 @@ STRUCTURE_TABLES = ("per_span", "contact_per_tension_section", "contact_per_km",
 _STRUCTURE_UNITS = {
     "span": "-", "tension_section": "-", "km": "km", "section": "-", "pantograph": "-", "samples": "-",
     "from": "m", "to": "m", "deflection_max": "m", "deflection_time": "s", "uplift_max": "m", "lateral_max": "m",
-    "acc_max": "m/s^2", "acc_time": "s", "acc_filtered_max": "m/s^2", "acc_filtered_time": "s", "lateral_acc_max": "m/s^2",
+    "acc_max": "m/s^2", "acc_time": "s", "acc_filtered_max": "m/s^2", "acc_filtered_time": "s", "lateral_acc_max": "m/s^2", "bearing_force_max": "N",
     "mean": "N", "std": "N", "stat_max": "N", "stat_min": "N", "max": "N", "min": "N", "loss_of_contact_pct": "%",
 }
 # EN 1990 A2.4.4.2.1 deck vertical acceleration (<= 30 Hz) limits [recall, coupled_system.md §5]:

@@ -12,6 +12,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // A span counts as modelled when its ends lie inside the span window to this (m): the window's
 // ends are the same sums of span lengths as the spans' own, up to round-off.
 constexpr double kSpanTolerance = 1e-6;
+constexpr std::size_t kSpanWidth = 12;  // SpanCell's doubles in a checkpoint
 }  // namespace
 
 StructureStatistics::StructureStatistics(StructureStatisticsSettings settings) : s_(std::move(settings)) {
@@ -51,6 +52,24 @@ int StructureStatistics::declare(const SeriesSpec& spec) {
     if (leaf == "midspan_acceleration") watch_[id] = {kAcceleration, 0}, has_az_ = true;
     if (leaf == "midspan_lateral_acceleration") watch_[id] = {kLateralAcceleration, 0}, has_ay_ = true;
     if (leaf == "span_window") watch_[id] = {kSpanWindow, 0};
+    if (leaf == "bearing_force") {
+      // Columns bearing_<b>_x_<chainage> (bridge/viaduct.cpp), in chainage order.
+      bearing_.assign(spec.columns.size(), 0.0), bearing_span_.assign(spec.columns.size(), spans_);
+      double previous = -std::numeric_limits<double>::infinity();
+      std::size_t previous_span = spans_;
+      for (std::size_t c = 0; c < spec.columns.size(); ++c) {
+        const std::size_t at = spec.columns[c].rfind("_x_");
+        if (at == std::string::npos) continue;
+        const double x = std::stod(spec.columns[c].substr(at + 3));
+        // Chainages are printed to 0.01 m: a bearing within 0.01 m of a span end is at it.
+        std::size_t span = spans_;
+        for (std::size_t k = 0; k < spans_ && span == spans_; ++k)
+          if (x >= s_.span_bounds[k] - 0.01 && x <= s_.span_bounds[k + 1] + 0.01) span = k;
+        if (span + 1 < spans_ && std::abs(x - s_.span_bounds[span + 1]) <= 0.01 && std::abs(x - previous) <= 0.01 && previous_span == span) ++span;
+        bearing_span_[c] = span, previous = x, previous_span = span;
+      }
+      watch_[id] = {kBearing, 0};
+    }
   }
   return id;
 }
@@ -75,6 +94,7 @@ void StructureStatistics::record(int series, std::span<const double> row) {
     case kAcceleration: copy(az_); break;
     case kLateralAcceleration: copy(ay_); break;
     case kSpanWindow: window_[0] = row[0], window_[1] = row[1]; break;
+    case kBearing: copy(bearing_); break;
     default: break;
   }
 }
@@ -147,6 +167,8 @@ void StructureStatistics::spanSample(std::size_t s, double t, bool exists) {
   c.up = std::max(c.up, u);
   if (has_uy_) c.lateral = std::max(c.lateral, std::abs(uy_[s]));
   if (has_ay_) c.acc_y = std::max(c.acc_y, std::abs(ay_[s]));
+  for (std::size_t b = 0; b < bearing_.size(); ++b)
+    if (bearing_span_[b] == s) c.bearing = std::max(c.bearing, std::abs(bearing_[b]));
   double a = kNaN, ta = t;
   if (has_az_) {
     a = az_[s];
@@ -183,11 +205,13 @@ void StructureStatistics::save(StateArchive& a) const {
   for (std::size_t p = 0; p < contact_filter_.size(); ++p) contact_filter_[p].save(a, k + "contact_filter_" + std::to_string(p));
   if (spans_ > 0) {
     std::vector<double> v;
-    for (const SpanCell& c : span_cells_) v.insert(v.end(), {c.samples, c.down, c.down_t, c.up, c.lateral, c.acc, c.acc_t, c.acc_f, c.acc_f_t, c.acc_y, c.acc_samples});
+    for (const SpanCell& c : span_cells_) v.insert(v.end(), {c.samples, c.down, c.down_t, c.up, c.lateral, c.acc, c.acc_t, c.acc_f, c.acc_f_t, c.acc_y, c.acc_samples, c.bearing});
     a.putReals(k + "spans", v);
     a.putReals(k + "span_history", history_);
     a.putReals(k + "span_window", std::span<const double>(window_, 2));
-    for (std::size_t s = 0; s < spans_; ++s) deck_filter_[s].save(a, k + "deck_filter_" + std::to_string(s));
+    // Only the spans modelled now carry a filter state (a line's viaducts have many more).
+    for (std::size_t s = 0; s < spans_; ++s)
+      if (!deck_filter_[s].empty()) deck_filter_[s].save(a, k + "deck_filter_" + std::to_string(s));
   }
 }
 
@@ -202,15 +226,19 @@ void StructureStatistics::load(const StateArchive& a) {
   }
   for (std::size_t p = 0; p < contact_filter_.size(); ++p) contact_filter_[p].load(a, k + "contact_filter_" + std::to_string(p));
   if (spans_ > 0) {
-    const std::vector<double>& v = a.reals(k + "spans", static_cast<std::int64_t>(spans_ * 11));
+    const std::vector<double>& v = a.reals(k + "spans", static_cast<std::int64_t>(spans_ * kSpanWidth));
     for (std::size_t s = 0; s < spans_; ++s) {
-      const double* c = v.data() + 11 * s;
-      span_cells_[s] = SpanCell{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]};
+      const double* c = v.data() + kSpanWidth * s;
+      span_cells_[s] = SpanCell{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11]};
     }
     history_ = a.reals(k + "span_history", static_cast<std::int64_t>(history_.size()));
     const std::vector<double>& w = a.reals(k + "span_window", 2);
     window_[0] = w[0], window_[1] = w[1];
-    for (std::size_t s = 0; s < spans_; ++s) deck_filter_[s].load(a, k + "deck_filter_" + std::to_string(s));
+    for (std::size_t s = 0; s < spans_; ++s) {
+      const std::string key = k + "deck_filter_" + std::to_string(s);
+      if (a.has(key + "/x")) deck_filter_[s].load(a, key);
+      else deck_filter_[s].reset();
+    }
   }
 }
 
@@ -259,19 +287,19 @@ std::vector<StructureStatistics::Table> StructureStatistics::tables() const {
   if (spans_ > 0) {
     Table t;
     t.spec.path = "statistics/per_span";
-    t.spec.unit = "chainages m, displacements m, accelerations m/s^2, times s, samples -";
+    t.spec.unit = "chainages m, displacements m, accelerations m/s^2, bearing forces N, times s, samples -";
     t.spec.description = "Deck at each span's midspan (" + s_.deck +
                          "), over the output rows while the span is modelled: largest downward displacement -u_z and its time, largest upward u_z, largest "
                          "|u_y|, largest |vertical acceleration| raw and low-passed as `hstsim report` does (Butterworth, order 2, 30 Hz, zero phase; online by "
-                         "its FIR equivalent) with their times, largest |lateral acceleration| (NaN: not recorded). " +
+                         "its FIR equivalent) with their times, largest |lateral acceleration|, largest |vertical bearing force| of the span's own bearings (dynamic part; NaN: not recorded). " +
                          std::string(has_az_ ? "Acceleration as recorded." : "Acceleration from the displacement rows by the central second difference.");
     t.spec.columns = {"span", "from", "to", "samples", "deflection_max", "deflection_time", "uplift_max", "lateral_max",
-                      "acc_max", "acc_time", "acc_filtered_max", "acc_filtered_time", "lateral_acc_max"};
+                      "acc_max", "acc_time", "acc_filtered_max", "acc_filtered_time", "lateral_acc_max", "bearing_force_max"};
     for (std::size_t s = 0; s < spans_; ++s) {
       const SpanCell& e = c.span_cells_[s];
       if (e.samples == 0) continue;
       t.values.insert(t.values.end(), {static_cast<double>(s + 1), s_.span_bounds[s], s_.span_bounds[s + 1], e.samples, e.down, e.down_t, e.up,
-                                       has_uy_ ? e.lateral : kNaN, e.acc, e.acc_t, e.acc_f, e.acc_f_t, has_ay_ ? e.acc_y : kNaN});
+                                       has_uy_ ? e.lateral : kNaN, e.acc, e.acc_t, e.acc_f, e.acc_f_t, has_ay_ ? e.acc_y : kNaN, bearing_.empty() ? kNaN : e.bearing});
       ++t.rows;
     }
     out.push_back(std::move(t));

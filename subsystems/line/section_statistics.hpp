@@ -17,7 +17,9 @@
 // Deck (the report's `bridge` evaluation, per span): the girder's vertical displacement at
 // midspan (largest downward −u_z, largest upward, and when), the lateral |u_y|, the vertical
 // acceleration raw and low-passed as the report does (second-order Butterworth at 30 Hz, zero
-// phase, its FIR equivalent), the lateral acceleration where the model records it. A deck
+// phase, its FIR equivalent), the lateral acceleration and the bearings' vertical forces where the
+// model records them (bridge/bearing_force: a bearing belongs to the span whose end it is at — of
+// two bearings at one pier, the first column to the span ending there, the second to the next). A deck
 // without an acceleration series (the track structure's girders) gets the acceleration from the
 // displacement rows by the central second difference (u[i+1] − 2u[i] + u[i−1])/Δt², whose gain is
 // 1 − (ωΔt)²/12 + …: −0.3 % at 30 Hz for 1 ms rows. Under a span window a span's statistics gather
@@ -84,7 +86,7 @@ class StructureStatistics final : public OutputRecorder {
   std::size_t deckDelay() const { return deck_fir_.delay(); }
 
  private:
-  enum Kind : int { kForce, kPosition, kDisplacement, kLateral, kAcceleration, kLateralAcceleration, kSpanWindow };
+  enum Kind : int { kForce, kPosition, kDisplacement, kLateral, kAcceleration, kLateralAcceleration, kSpanWindow, kBearing };
   struct Watch {
     int kind = 0, index = 0;
   };
@@ -99,6 +101,7 @@ class StructureStatistics final : public OutputRecorder {
     double down = -std::numeric_limits<double>::infinity(), down_t = 0, up = -std::numeric_limits<double>::infinity(), lateral = 0;
     double acc = 0, acc_t = 0, acc_f = 0, acc_f_t = 0, acc_y = 0;
     double acc_samples = 0;
+    double bearing = 0;  // largest |bearing force| of the span's own bearings
   };
   void contactSample(std::size_t pan, double t);
   void spanSample(std::size_t span, double t, bool exists);
@@ -126,6 +129,9 @@ class StructureStatistics final : public OutputRecorder {
   std::vector<double> history_;  // per span: u[i−1], u[i−2], t[i−1], rows seen in this existence
   std::vector<DelayedFir> deck_filter_;
   std::vector<SpanCell> span_cells_;
+  // The moving-load deck's bearing_force columns: this row's values and each column's span.
+  std::vector<double> bearing_;
+  std::vector<std::size_t> bearing_span_;
 };
 
 }  // namespace hstsim::line

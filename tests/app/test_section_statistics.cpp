@@ -162,7 +162,7 @@ TEST(SectionStatistics, TablesBitwiseAfterKill9AndRestartAndOnTwoThreads) {
 
 // The moving-load deck (cases/quickstart.yaml, ten spans): per span the table against the
 // report's `bridge.spans`. Deflection and raw acceleration are maxima of the same doubles: equal
-// exactly. The 30 Hz acceleration is the report's filter run online: the deck starts at rest and
+// exactly, and so are the bearings' largest forces per span. The 30 Hz acceleration is the report's filter run online: the deck starts at rest and
 // ends in free vibration, so the record's ends carry little; bound 1e-9 relative (the taps' cut).
 TEST(SectionStatistics, DeckPerSpanAgreesWithTheReportsBridgeEvaluation) {
   const fs::path d = sectionScratch("quickstart");
@@ -173,6 +173,8 @@ TEST(SectionStatistics, DeckPerSpanAgreesWithTheReportsBridgeEvaluation) {
   const auto j = nlohmann::json::parse(rep.out);
   const auto& spans = j.at("bridge").at("spans");
   const auto& table = j.at("structure_statistics").at("per_span");
+  const Eigen::MatrixXd bearings = hstsim::io::ResultsReader(d / "results.h5").read("bridge/bearing_force");
+  ASSERT_EQ(bearings.cols(), 20);
   ASSERT_EQ(spans.size(), 10u);
   ASSERT_EQ(table.size(), 10u);
   for (std::size_t s = 0; s < 10; ++s) {
@@ -184,6 +186,8 @@ TEST(SectionStatistics, DeckPerSpanAgreesWithTheReportsBridgeEvaluation) {
     const double af = a.at("max_acceleration_30hz_m_s2").get<double>();
     EXPECT_NEAR(b.at("acc_filtered_max").get<double>(), af, 1e-9 * af) << s;
     EXPECT_TRUE(b.at("acc_ok").get<bool>());
+    // Simply supported spans: bearings 2s and 2s + 1 (columns in chainage order) are the span's.
+    EXPECT_EQ(b.at("bearing_force_max").get<double>(), bearings.middleCols(static_cast<Eigen::Index>(2 * s), 2).cwiseAbs().maxCoeff()) << s;
   }
   EXPECT_EQ(j.at("structure_statistics").at("worst_span").at("limit").get<double>(), 5.0);
 }
