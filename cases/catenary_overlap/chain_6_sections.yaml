@@ -10,6 +10,8 @@
 # take 1.8 km, 21.6 s at 300 km/h. Sections k = 1..6 start at 300 (k - 1) m and share a 3-span
 # overlap with the next (the geometry of overlap_300kmh.yaml's overlap); the last has 5 spans and
 # ends at 1800 m. Contact statistics per section: scripts/section_statistics.py, docs/validation.md.
+# The run writes them itself, online: statistics/contact_per_tension_section (sections from the
+# middle of one overlap to the next) and contact_per_km; `hstsim report` prints them (docs/report.md).
 case:
   name: catenary_chain_6_sections
   description: EN 50318:2002-like catenary, six tension sections with 3-span overlaps in a sliding window, reference pantograph at 300 km/h
