@@ -54,7 +54,8 @@ int StructureStatistics::declare(const SeriesSpec& spec) {
     if (leaf == "span_window") watch_[id] = {kSpanWindow, 0};
     if (leaf == "bearing_force") {
       // Columns bearing_<b>_x_<chainage> (bridge/viaduct.cpp), in chainage order.
-      bearing_.assign(spec.columns.size(), 0.0), bearing_span_.assign(spec.columns.size(), spans_);
+      bearing_.assign(spec.columns.size(), 0.0);
+      std::vector<std::size_t> span_of(spec.columns.size(), spans_);
       double previous = -std::numeric_limits<double>::infinity();
       std::size_t previous_span = spans_;
       for (std::size_t c = 0; c < spec.columns.size(); ++c) {
@@ -66,8 +67,14 @@ int StructureStatistics::declare(const SeriesSpec& spec) {
         for (std::size_t k = 0; k < spans_ && span == spans_; ++k)
           if (x >= s_.span_bounds[k] - 0.01 && x <= s_.span_bounds[k + 1] + 0.01) span = k;
         if (span + 1 < spans_ && std::abs(x - s_.span_bounds[span + 1]) <= 0.01 && std::abs(x - previous) <= 0.01 && previous_span == span) ++span;
-        bearing_span_[c] = span, previous = x, previous_span = span;
+        span_of[c] = span, previous = x, previous_span = span;
       }
+      // Each span's columns [begin[s], begin[s + 1]): the columns are in chainage order, so a
+      // span's bearings are contiguous.
+      bearing_begin_.assign(spans_ + 1, spec.columns.size());
+      for (std::size_t c = spec.columns.size(); c-- > 0;)
+        if (span_of[c] < spans_) bearing_begin_[span_of[c]] = c;
+      for (std::size_t k = spans_; k-- > 0;) bearing_begin_[k] = std::min(bearing_begin_[k], bearing_begin_[k + 1]);
       watch_[id] = {kBearing, 0};
     }
   }
@@ -167,8 +174,8 @@ void StructureStatistics::spanSample(std::size_t s, double t, bool exists) {
   c.up = std::max(c.up, u);
   if (has_uy_) c.lateral = std::max(c.lateral, std::abs(uy_[s]));
   if (has_ay_) c.acc_y = std::max(c.acc_y, std::abs(ay_[s]));
-  for (std::size_t b = 0; b < bearing_.size(); ++b)
-    if (bearing_span_[b] == s) c.bearing = std::max(c.bearing, std::abs(bearing_[b]));
+  if (!bearing_.empty())
+    for (std::size_t b = bearing_begin_[s]; b < bearing_begin_[s + 1]; ++b) c.bearing = std::max(c.bearing, std::abs(bearing_[b]));
   double a = kNaN, ta = t;
   if (has_az_) {
     a = az_[s];

@@ -131,7 +131,7 @@ class StructureStatistics final : public OutputRecorder {
   std::vector<SpanCell> span_cells_;
   // The moving-load deck's bearing_force columns: this row's values and each column's span.
   std::vector<double> bearing_;
-  std::vector<std::size_t> bearing_span_;
+  std::vector<std::size_t> bearing_begin_;  // per span + 1: its bearings' columns (contiguous, chainage order)
 };
 
 }  // namespace hstsim::line

@@ -196,7 +196,8 @@ TEST(SectionStatistics, DeckPerSpanAgreesWithTheReportsBridgeEvaluation) {
 // spans 1-5, then 2-6): a span's statistics gather over the rows while it lies inside the
 // recorded span_window, from its midspan displacement; the acceleration is the central second
 // difference of those rows (computed here the same way: equal to round-off, 1e-12 relative).
-TEST(SectionStatistics, SpanStatisticsGatherWhileTheSpanIsModelled) {
+// Restarted after a kill -9 and on two threads, the table is bitwise the same.
+TEST(SectionStatistics, SpanStatisticsGatherWhileTheSpanIsModelledRestartAndThreads) {
   const fs::path d = sectionScratch("track_sliding");
   const Result run = runSectionCli("run cases/track_viaduct_sliding.yaml -q --overwrite -o '" + d.string() + "'");
   ASSERT_EQ(run.code, 0) << run.err;
@@ -230,4 +231,17 @@ TEST(SectionStatistics, SpanStatisticsGatherWhileTheSpanIsModelled) {
   EXPECT_LT(T(0, tableColumn(r, tab, "samples")), T(2, tableColumn(r, tab, "samples")));
   EXPECT_LT(T(5, tableColumn(r, tab, "samples")), T(2, tableColumn(r, tab, "samples")));
   EXPECT_EQ(T(2, tableColumn(r, tab, "samples")), static_cast<double>(t.rows()));
+
+  // kill -9 at step 1500 (after the window's move at 0.13 s; checkpoints every 25 ms: the filter
+  // rings of the spans modelled then, the left span's drained) and restart; two threads: the
+  // table bitwise the same.
+  const fs::path killed = sectionScratch("track_sliding_killed"), two = sectionScratch("track_sliding_two_threads");
+  const Result k = runSectionCli("run cases/track_viaduct_sliding.yaml -q --overwrite -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=1500");
+  EXPECT_EQ(k.code, 137) << k.err;
+  const Result kr = runSectionCli("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  const Result t2 = runSectionCli("run cases/track_viaduct_sliding.yaml -q --overwrite --threads 2 -o '" + two.string() + "'");
+  ASSERT_EQ(t2.code, 0) << t2.err;
+  expectSameStructureTable(d / "results.h5", killed / "results.h5", tab);
+  expectSameStructureTable(d / "results.h5", two / "results.h5", tab);
 }

@@ -12,3 +12,8 @@ hstsim_add_gtest(test_delayed_fir
   SOURCES test_delayed_fir.cpp
   LIBS hstsim_subsystems hstsim_io
   LABELS unit)
+
+hstsim_add_gtest(test_section_statistics_unit
+  SOURCES test_section_statistics_unit.cpp ../catenary/allocation_counter.cpp
+  LIBS hstsim_subsystems hstsim_io
+  LABELS unit)
