@@ -244,7 +244,7 @@ struct LineConfig {
     v.optionalSection("irregularity", irregularity, {"", "Random track irregularities (TB/T 3352 or German spectra, seeded); absent = perfect rails. With sections: the sampling (spacing, wavelengths) and the irregularity of sections without their own (start and length then come from the sections)"});
     v.list("sections", sections, {"", "The line along its chainage: consecutive sections (no gap, no overlap), each on one structure, with its own irregularity and adhesion if given"});
     v.optional("sections_table", sections_table, {"-", "CSV table of the sections (columns from,to,structure,spans,girder,spectrum,seed,scale,friction_scale; spans as 'N*L' or 'L1 L2 ...'), relative to the case file; read into sections"});
-    v.optionalSection("speed_profile", speed_profile, {"", "Speed vs chainage (linear between points); a multibody train's speed must be the profile's over its run (it runs at one prescribed speed: hstsim split cuts a line where the speed changes)"});
+    v.optionalSection("speed_profile", speed_profile, {"", "Speed vs chainage (linear between points) at the lead car's centre: a prescribed multibody train runs at it (the frames' acceleration on every body), one with traction.line_speed follows it through its driver"});
     v.optional("section_blend", section_blend, {"m", "Length of the raised-cosine join between the irregularities of neighbouring sections"}, s::nonNegative());
     std::size_t at = 0;
     const std::string e = line::sectionsError(sections, &at);
@@ -482,20 +482,42 @@ struct CaseConfig {
       const auto& mt = *multibody_train;
       double half = 0;
       for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
-      const double s0 = mt.start - mt.car_spacing * static_cast<double>(mt.formation.size() - 1) + mt.speed * simulation.start_time - half;
-      const double s1 = mt.start + mt.speed * (simulation.start_time + simulation.duration) + half;
+      const double T0 = simulation.start_time, T1 = simulation.start_time + simulation.duration;
+      double lead0 = mt.start + mt.speed * T0, lead1 = mt.start + mt.speed * T1;
+      const bool follows = mt.traction && mt.traction->line_speed;
+      const line::SpeedProfile* p = line->speed_profile ? &*line->speed_profile : nullptr;
+      // On a profile that changes, the train runs the profile's own motion (prescribed), or at
+      // most that far (the driver keeps below it).
+      if (p && (follows || !p->uniform())) lead1 = lead0 + p->chainageAfter(lead0, T1 - T0) - lead0;
+      const double s0 = lead0 - mt.car_spacing * static_cast<double>(mt.formation.size() - 1) - half, s1 = lead1 + half;
       if (!line->sections.empty())
         v.check(line->sections.front().from <= s0 && line->sections.back().to >= s1, "line.sections",
                 "the sections (" + line::detail::num(line->sections.front().from) + " .. " + line::detail::num(line->sections.back().to) +
                     " m) must cover the wheels' path over the run (" + line::detail::num(s0) + " .. " + line::detail::num(s1) + " m)");
-      if (line->speed_profile) {
-        const line::SpeedProfile& p = *line->speed_profile;
-        const double lead0 = mt.start + mt.speed * simulation.start_time, lead1 = mt.start + mt.speed * (simulation.start_time + simulation.duration);
-        v.check(p.constantOver(lead0, lead1), "line.speed_profile",
-                "the speed profile changes between " + line::detail::num(lead0) + " and " + line::detail::num(lead1) +
-                    " m (the lead car's path): the multibody train runs at one prescribed speed; cut the run where the speed changes (hstsim split does)");
-        v.check(std::abs(p.at(lead0) - mt.speed) <= 1e-9 * mt.speed, "multibody_train.speed",
-                "must be the line's speed there: line.speed_profile gives " + line::detail::num(p.at(lead0)) + " m/s at " + line::detail::num(lead0) + " m");
+      v.check(!follows || p, "multibody_train.traction.line_speed", "the driver follows line.speed_profile: give the line its speed_profile");
+      if (p) {
+        const bool free = mt.longitudinal_motion == train::LongitudinalMotion::kFree;
+        if (follows) {
+          // The driver follows the profile from the speed the train has; above the permitted speed
+          // at the start it would begin with an overspeed.
+          const double front = lead0 + 0.5 * mt.car_spacing, rear = lead0 - mt.car_spacing * (static_cast<double>(mt.formation.size()) - 0.5);
+          const double permitted = p->lowestOver(rear, front);
+          v.check(mt.speed <= permitted * (1.0 + 1e-9), "multibody_train.speed",
+                  "must not exceed the line's speed at the start: line.speed_profile permits " + line::detail::num(permitted) + " m/s over the train (" +
+                      line::detail::num(rear) + " .. " + line::detail::num(front) + " m)");
+        } else {
+          v.check(std::abs(p->at(lead0) - mt.speed) <= 1e-9 * mt.speed, "multibody_train.speed",
+                  "must be the line's speed there: line.speed_profile gives " + line::detail::num(p->at(lead0)) + " m/s at " + line::detail::num(lead0) + " m");
+          v.check(!free || p->constantOver(lead0, lead1), "line.speed_profile",
+                  "the speed profile changes between " + line::detail::num(lead0) + " and " + line::detail::num(lead1) +
+                      " m (the lead car's path) and the train's speed is free: let its driver follow the profile (multibody_train.traction.line_speed) or cut the run where the speed changes");
+        }
+        if (follows || !p->uniform()) {
+          v.check(mt.scheme == train::MultibodyScheme::kCyclic, "multibody_train.scheme",
+                  "a speed profile that drives the train needs scheme cyclic (the monolithic scheme is the constant-speed reference)");
+          v.check(!track && !bridge, "line.speed_profile",
+                  "a speed profile that drives the train is available on rigid track only (the track and bridge models follow a train at constant speed): give the profile one speed over the run or cut the run where it changes");
+        }
       }
     }
     if (multibody_train && line && line->irregularity && line->sections.empty() && line->sections_table.empty()) {
@@ -743,6 +765,8 @@ struct CaseConfig {
               "a pantograph runs at constant speed: vehicle.deceleration must be 0 with a pantograph on the car");
       v.check(!multibody_train || multibody_train->longitudinal_motion == train::LongitudinalMotion::kPrescribed, (key + ".car").c_str(),
               "a pantograph runs at constant speed: multibody_train.longitudinal_motion must be prescribed with a pantograph on a car");
+      v.check(!multibody_train || !line || !line->speed_profile || line->speed_profile->uniform(), (key + ".car").c_str(),
+              "a pantograph runs at constant speed: line.speed_profile must have one speed with a pantograph on a car");
       bool straight = line && line->alignment.vertical.empty();
       if (line)
         for (const auto& e : line->alignment.elements) straight = straight && e.type == line::AlignmentElementType::kStraight;

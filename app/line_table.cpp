@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "hstsim/core/error.hpp"
+#include "hstsim/io/irregularity_reader.hpp"
 
 namespace hstsim::app {
 
@@ -55,10 +56,10 @@ std::vector<line::LineSection> readSectionsTable(const std::filesystem::path& fi
     const std::vector<Cell> cells = split(text);
     if (col.empty()) {
       for (std::size_t j = 0; j < cells.size(); ++j) {
-        static const char* known[] = {"from", "to", "structure", "spans", "girder", "spectrum", "seed", "scale", "friction_scale"};
+        static const char* known[] = {"from", "to", "structure", "spans", "girder", "spectrum", "seed", "scale", "friction_scale", "irregularity_file"};
         bool ok = false;
         for (const char* k : known) ok = ok || cells[j].text == k;
-        if (!ok) fail(n, cells[j].column, "unknown column '" + cells[j].text + "' (expected from, to, structure, spans, girder, spectrum, seed, scale, friction_scale)");
+        if (!ok) fail(n, cells[j].column, "unknown column '" + cells[j].text + "' (expected from, to, structure, spans, girder, spectrum, seed, scale, friction_scale, irregularity_file)");
         col[cells[j].text] = j;
       }
       for (const char* k : {"from", "to", "structure"})
@@ -115,7 +116,7 @@ std::vector<line::LineSection> readSectionsTable(const std::filesystem::path& fi
     } else if (cell("spans") || cell("girder")) {
       fail(n, (cell("spans") ? cell("spans") : cell("girder"))->column, "spans and girder belong to viaducts");
     }
-    if (cell("spectrum") || cell("seed") || cell("scale")) {
+    if (cell("spectrum") || cell("seed") || cell("scale") || cell("irregularity_file")) {
       line::SectionIrregularity ir;
       if (const Cell* c = cell("spectrum")) {
         if (c->text == "chinese_hsr") ir.spectrum = line::IrregularitySpectrum::kChineseHsr;
@@ -132,6 +133,10 @@ std::vector<line::LineSection> readSectionsTable(const std::filesystem::path& fi
         ir.scale = number(*c, "scale");
         if (ir.scale < 0) fail(n, c->column, "scale: expected >= 0");
       }
+      if (const Cell* c = cell("irregularity_file")) {
+        if (cell("spectrum") || cell("seed")) fail(n, c->column, "irregularity_file: a measured irregularity has no spectrum or seed (leave those cells empty)");
+        ir.file = std::filesystem::absolute(file.parent_path() / c->text).lexically_normal().string();
+      }
       s.irregularity = ir;
     }
     if (const Cell* c = cell("friction_scale")) {
@@ -146,6 +151,23 @@ std::vector<line::LineSection> readSectionsTable(const std::filesystem::path& fi
   std::size_t at = 0;
   const std::string e = line::sectionsError(out, &at);
   if (!e.empty()) fail(rows[at], 1, e);
+  return out;
+}
+
+line::TrackIrregularity readMeasuredIrregularity(const std::string& file) {
+  const io::MeasuredIrregularity m = io::readIrregularityFile(file);
+  return line::TrackIrregularity::fromRails(m.start, m.spacing, m.z_left, m.z_right, m.y_left, m.y_right, file);
+}
+
+std::vector<line::MeasuredField> readMeasuredFields(const std::vector<line::LineSection>& sections) {
+  std::vector<line::MeasuredField> out;
+  for (const line::LineSection& s : sections) {
+    if (!s.irregularity || s.irregularity->file.empty()) continue;
+    const std::string& f = s.irregularity->file;
+    bool seen = false;
+    for (const line::MeasuredField& m : out) seen = seen || m.file == f;
+    if (!seen) out.push_back({f, readMeasuredIrregularity(f)});
+  }
   return out;
 }
 

@@ -480,6 +480,29 @@ bool expandLine(const io::ConfigTree& tree, const fs::path& file, LineConfig& li
     expanded = true;
   }
   for (std::size_t i = 0; i < line.sections.size(); ++i) {
+    line::LineSection& sec = line.sections[i];
+    if (!sec.irregularity || sec.irregularity->file.empty()) continue;
+    // A measured irregularity: relative to the file that names it, readable (its own errors at
+    // its line:column), covering its section.
+    const std::string key = "line.sections[" + std::to_string(i) + "].irregularity.file";
+    io::Mark m = expanded ? io::Mark{line.sections_table_read} : markOf(tree, file, {"line", "sections"}, static_cast<int>(i), "irregularity");
+    if (!expanded)
+      if (const io::ConfigNode* l = tree.root().find("line"))
+        if (const io::ConfigNode* ss = l->find("sections"); ss && ss->isSequence() && i < ss->children.size())
+          if (const io::ConfigNode* ir = ss->children[i].find("irregularity"))
+            if (const io::ConfigNode* f = ir->find("file")) m = f->mark;
+    std::string& f = sec.irregularity->file;
+    if (fs::path(f).is_relative()) f = ((fs::is_regular_file(m.file) ? fs::path(m.file).parent_path() : file.parent_path()) / f).string();
+    f = fs::absolute(f).lexically_normal().string();
+    if (!fs::is_regular_file(f)) throw InputError(io::formatError(m, key, "no such measured irregularity file: " + f));
+    const line::TrackIrregularity t = readMeasuredIrregularity(f);
+    constexpr double kJoin = 1e-6;  // m, as the sections' own joins
+    if (t.start() > sec.from + kJoin || t.end() < sec.to - kJoin)
+      throw InputError(io::formatError(m, key, "the measured file covers " + line::detail::num(t.start()) + " .. " + line::detail::num(t.end()) +
+                                                    " m, shorter than its section " + line::detail::num(sec.from) + " .. " + line::detail::num(sec.to) +
+                                                    " m: it must cover the whole section"));
+  }
+  for (std::size_t i = 0; i < line.sections.size(); ++i) {
     std::string& g = line.sections[i].girder;
     if (g.empty()) continue;
     const io::Mark m = markOf(tree, file, {"line", "sections"}, static_cast<int>(i), "girder");

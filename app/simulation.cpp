@@ -1,5 +1,7 @@
 #include "app/simulation.hpp"
 
+#include "app/line_table.hpp"
+
 #include <numeric>
 
 #include <omp.h>
@@ -79,7 +81,8 @@ Simulation::Simulation(const CaseConfig& config, int threads)
     alignment_ = std::make_unique<line::Alignment>(config_.line->alignment);
     if (!config_.line->sections.empty()) {
       // The line's sections: each one's irregularity, joined across the boundaries.
-      if (auto ir = line::composeIrregularity(config_.line->sections, config_.line->irregularity, config_.line->section_blend))
+      if (auto ir = line::composeIrregularity(config_.line->sections, config_.line->irregularity, config_.line->section_blend,
+                                              readMeasuredFields(config_.line->sections)))
         irregularity_ = std::make_unique<line::TrackIrregularity>(std::move(*ir));
     } else if (config_.line->irregularity) {
       irregularity_ = std::make_unique<line::TrackIrregularity>(line::TrackIrregularity::generate(*config_.line->irregularity));
@@ -93,6 +96,13 @@ Simulation::Simulation(const CaseConfig& config, int threads)
   if (config_.multibody_train) {
     multibody_train_ = std::make_unique<train::MultibodyTrain>("multibody_train", *config_.multibody_train, *wheel_rail_, *alignment_,
                                                                irregularity_.get());
+    // The line's speed profile drives the train (case_config.hpp checks where it may): its driver
+    // follows it (traction.line_speed), or, prescribed, its frames run at v(s) where it changes.
+    const auto& mt = *config_.multibody_train;
+    if (const auto& p = config_.line->speed_profile)
+      if (mt.traction && mt.traction->line_speed ? mt.longitudinal_motion == train::LongitudinalMotion::kFree
+                                                 : mt.longitudinal_motion == train::LongitudinalMotion::kPrescribed && !p->uniform())
+        multibody_train_->setSpeedProfile(&*p);
     if (!config_.track) scheduler_.add(*multibody_train_);
   }
   if (vehicle_ || multibody_train_) {
@@ -112,6 +122,12 @@ Simulation::Simulation(const CaseConfig& config, int threads)
       names.push_back(c.name());
       const double a = std::min(c.chainageAt(t0), c.chainageAt(t1)), b = std::max(c.chainageAt(t0), c.chainageAt(t1));
       lo = i ? std::min(lo, a) : a, hi = i ? std::max(hi, b) : b;
+      // A train on the speed profile runs at most the distance the profile's own motion takes its
+      // lead car (all cars run the same distance).
+      if (multibody_train_ && multibody_train_->followsSpeedProfile()) {
+        const double lead = multibody_train_->car(0).chainageAt(t0);
+        hi = std::max(hi, c.chainageAt(t0) + config_.line->speed_profile->chainageAfter(lead, t1 - t0) - lead);
+      }
     }
     line::StatisticsSettings st;
     st.km_first = lo, st.km_last = hi;

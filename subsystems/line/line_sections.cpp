@@ -39,6 +39,68 @@ bool SpeedProfile::constantOver(double s0, double s1) const {
   return true;
 }
 
+bool SpeedProfile::uniform() const {
+  for (double v : speed)
+    if (std::abs(v - speed.front()) > 1e-9 * speed.front()) return false;
+  return true;
+}
+
+double SpeedProfile::lowestOver(double s0, double s1) const {
+  double v = std::min(at(s0), at(s1));
+  for (std::size_t i = 0; i < chainage.size(); ++i)
+    if (chainage[i] > s0 && chainage[i] < s1) v = std::min(v, speed[i]);
+  return v;
+}
+
+double SpeedProfile::brakingCurve(double s, double b) const {
+  double best = at(s) * at(s);  // s' = s
+  // The pieces ahead of s: [x_i, x_{i+1}] clipped to s' >= s; beyond the last point V is
+  // constant and the curve only grows. A piece starting where 2 b (s' - s) >= best cannot
+  // lower the minimum (the curve there is at least sqrt(2 b (s' - s))).
+  // Stationary point of (V_i + k (s' - x_i))^2 + 2 b (s' - s) on piece i: V(s') = -b / k,
+  // inside the piece (and ahead of s) only where the profile falls faster than the curve (k < 0).
+  auto stationary = [&](std::size_t i) {
+    const double k = (speed[i + 1] - speed[i]) / (chainage[i + 1] - chainage[i]);
+    if (!(k < 0.0)) return;
+    const double xs = chainage[i] + (-b / k - speed[i]) / k;
+    if (xs > std::max(s, chainage[i]) && xs < chainage[i + 1]) best = std::min(best, (b / k) * (b / k) + 2.0 * b * (xs - s));
+  };
+  const auto it = std::upper_bound(chainage.begin(), chainage.end(), s);
+  const std::size_t first = static_cast<std::size_t>(it - chainage.begin());
+  if (first > 0 && first < chainage.size()) stationary(first - 1);  // the piece s lies on
+  for (std::size_t i = first; i < chainage.size(); ++i) {
+    const double x = chainage[i];
+    if (2.0 * b * (x - s) >= best) break;
+    best = std::min(best, speed[i] * speed[i] + 2.0 * b * (x - s));
+    if (i + 1 < chainage.size()) stationary(i);
+  }
+  return std::sqrt(best);
+}
+
+double SpeedProfile::chainageAfter(double s, double t) const {
+  // Before the first point and after the last the speed is constant; on a piece of slope k,
+  // V = v0 e^{k tau}, s = s0 + v0 (e^{k tau} - 1) / k, and the piece's end is reached after
+  // ln(V_end / v0) / k.
+  while (t > 0.0) {
+    const auto it = std::upper_bound(chainage.begin(), chainage.end(), s);
+    const double v0 = at(s);
+    if (it == chainage.end()) return s + v0 * t;
+    const double end = *it;
+    if (it == chainage.begin()) {
+      const double tau = (end - s) / v0;
+      if (t <= tau) return s + v0 * t;
+      t -= tau, s = end;
+      continue;
+    }
+    const std::size_t i = static_cast<std::size_t>(it - chainage.begin());
+    const double k = (speed[i] - speed[i - 1]) / (chainage[i] - chainage[i - 1]);
+    const double tau = std::abs(k) * (end - s) <= 1e-12 * v0 ? (end - s) / v0 : std::log(speed[i] / v0) / k;
+    if (t <= tau) return std::abs(k) * (end - s) <= 1e-12 * v0 ? s + v0 * t : s + v0 * std::expm1(k * t) / k;
+    t -= tau, s = end;
+  }
+  return s;
+}
+
 std::string sectionsError(const std::vector<LineSection>& sections, std::size_t* at) {
   // Chainages are joined exactly: a section begins where the previous one ends, to a micrometre
   // (values typed in a file; anything larger is a real gap or overlap a user wants to hear about).
@@ -90,14 +152,14 @@ std::array<double, 3> structureLengths(const std::vector<LineSection>& sections,
 }
 
 std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSection>& sections, const std::optional<IrregularityConfig>& base,
-                                                     double blend) {
+                                                     double blend, const std::vector<MeasuredField>& measured) {
   if (sections.empty()) return std::nullopt;
   // Which field each section runs on (-1: perfect rails).
   std::vector<SectionIrregularity> fields;
   std::vector<int> field_of(sections.size(), -1);
   for (std::size_t i = 0; i < sections.size(); ++i) {
     std::optional<SectionIrregularity> own = sections[i].irregularity;
-    if (!own && base) own = SectionIrregularity{base->spectrum, static_cast<int>(base->seed), base->scale};
+    if (!own && base) own = SectionIrregularity{base->spectrum, static_cast<int>(base->seed), base->scale, {}};
     if (!own) continue;
     const auto it = std::find(fields.begin(), fields.end(), *own);
     field_of[i] = static_cast<int>(it - fields.begin());
@@ -111,6 +173,32 @@ std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSecti
   std::vector<TrackIrregularity> generated;
   std::vector<long> offset;  // grid index of each field's first sample
   for (std::size_t f = 0; f < fields.size(); ++f) {
+    if (!fields[f].file.empty()) {
+      // A measured field on the line's grid over the sections' range and half a blend beyond
+      // (the file's end values held there).
+      const auto m = std::find_if(measured.begin(), measured.end(), [&](const MeasuredField& x) { return x.file == fields[f].file; });
+      if (m == measured.end()) throw InputError("line sections: the measured irregularity " + fields[f].file + " was not read");
+      const TrackIrregularity& t = m->samples;
+      const long first = static_cast<long>(std::floor((t.start() - half - s0) / h)) - 2;
+      const long last = static_cast<long>(std::ceil((t.end() + half - s0) / h)) + 2;
+      std::array<std::vector<double>, 4> c;
+      for (int comp = 0; comp < 4; ++comp) {
+        auto& out = c[static_cast<std::size_t>(comp)];
+        out.resize(static_cast<std::size_t>(last - first + 1));
+        const auto& y = t.samples(static_cast<IrregularityComponent>(comp));
+        for (long j = first; j <= last; ++j) {
+          const double x = std::clamp(s0 + h * static_cast<double>(j), t.start(), t.end());
+          // On a common grid the sample itself (bit for bit), else the file's cubic.
+          const double u = (x - t.start()) / t.spacing();
+          const double k = std::round(u);
+          const double value = std::abs(u - k) <= 1e-9 ? y[static_cast<std::size_t>(k)] : t.component(static_cast<IrregularityComponent>(comp), x);
+          out[static_cast<std::size_t>(j - first)] = fields[f].scale == 1.0 ? value : fields[f].scale * value;
+        }
+      }
+      generated.emplace_back(s0 + h * static_cast<double>(first), h, std::move(c), fields[f].file);
+      offset.push_back(first);
+      continue;
+    }
     double lo = s1, hi = s0;
     for (std::size_t i = 0; i < sections.size(); ++i)
       if (field_of[i] == static_cast<int>(f)) lo = std::min(lo, sections[i].from), hi = std::max(hi, sections[i].to);
@@ -156,6 +244,11 @@ std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSecti
   // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "..." + std::string&&.
   for (std::size_t f = 0; f < fields.size(); ++f) {
     if (f) source += ",";
+    if (!fields[f].file.empty()) {
+      source += " measured ";
+      source += fields[f].file;
+      continue;
+    }
     source += " seed ";
     source += std::to_string(fields[f].seed);
   }

@@ -37,11 +37,16 @@ enum class Structure { kEmbankment = 0, kViaduct = 1, kTunnel = 2 };
 const char* structureName(Structure s);
 
 // A section's own irregularity: spectrum, seed and scale (the sampling — spacing, wavelength
-// band — is the line's `irregularity`).
+// band — is the line's `irregularity`), or a measured file (io/irregularity_reader.hpp's format:
+// rows `s z_left z_right y_left y_right`, constant spacing, m or `# unit: mm`), which must cover
+// the section. The file's samples are taken onto the line's grid (copied where the grids
+// coincide, else Catmull-Rom interpolated), times scale; within a blend beyond its ends the
+// file's end values are held (the blend fades them out, no step).
 struct SectionIrregularity {
   IrregularitySpectrum spectrum = IrregularitySpectrum::kChineseHsr;
   int seed = 1;
   double scale = 1.0;
+  std::string file;  // measured file (made absolute when the case is read); empty: the spectrum
   bool operator==(const SectionIrregularity&) const = default;
 
   template <class V>
@@ -50,7 +55,16 @@ struct SectionIrregularity {
     visitSpectrum(v, spectrum, "PSD of this section's irregularity (TB/T 3352-2014 ballastless, German low / high)");
     v.optional("seed", seed, {"-", "Seed of this section's random phases"}, s::atLeast(0));
     v.optional("scale", scale, {"-", "Amplitude factor"}, s::nonNegative());
+    v.optional("file", file,
+               {"-", "Measured irregularity instead of the spectrum (spectrum and seed then unused): rows 's z_left z_right y_left y_right' (m, or '# unit: mm'), "
+                     "constant spacing, covering the section; relative to the file that names it"});
   }
+};
+
+// A measured file's samples, read by the application (subsystems read no files).
+struct MeasuredField {
+  std::string file;
+  TrackIrregularity samples;
 };
 
 struct LineSection {
@@ -95,6 +109,19 @@ struct SpeedProfile {
   double at(double s) const;
   // Whether the speed is the same (to 1e-9 relative) everywhere in [s0, s1].
   bool constantOver(double s0, double s1) const;
+  // Whether every point has the same speed (to 1e-9 relative): a profile that changes nothing.
+  bool uniform() const;
+  // The lowest speed over [s0, s1]: what a train occupying that stretch may run at (a speed
+  // limit holds until the train's rear has left it).
+  double lowestOver(double s0, double s1) const;
+  // The braking curve at s for a deceleration b: the highest speed at s from which braking at b
+  // keeps the train at or below the profile everywhere ahead, min over s' >= s of
+  // sqrt(V(s')^2 + 2 b (s' - s)) (exact on the linear pieces: the square is a convex quadratic
+  // in s' on each, so its minimum is at a piece's end or its stationary point). No allocation.
+  double brakingCurve(double s, double deceleration) const;
+  // The chainage reached from s after a time t >= 0 running at the profile's speed, ds/dt = V(s)
+  // (exact on each linear piece: V grows exponentially in time there).
+  double chainageAfter(double s, double t) const;
 
   template <class V>
   void visit(V& v) {
@@ -123,9 +150,10 @@ std::array<double, 3> structureLengths(const std::vector<LineSection>& sections,
 // range its sections cover with the base's sampling, on one grid from the first section's
 // start; across each boundary between sections of different fields the two are joined by a
 // raised-cosine blend of length `blend` centred on it. Without a base and without any section
-// irregularity: nullopt (perfect rails).
+// irregularity: nullopt (perfect rails). A section with a measured file takes its samples from
+// `measured` (by file name; InputError when missing).
 std::optional<TrackIrregularity> composeIrregularity(const std::vector<LineSection>& sections, const std::optional<IrregularityConfig>& base,
-                                                     double blend);
+                                                     double blend, const std::vector<MeasuredField>& measured = {});
 
 // The line's adhesion zones for the cars' contact: the sections' friction scales by chainage,
 // only the stretches whose scale is not 1 (neighbouring sections of one scale joined). A step at

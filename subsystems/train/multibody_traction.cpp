@@ -83,6 +83,22 @@ double MultibodyDrives::notchTarget(double t, double chainage, double speed) con
   return 0.0;
 }
 
+double MultibodyDrives::lineSpeedNotch(const line::SpeedProfile& profile, double front, double rear, double speed, double* permitted,
+                                       double* target) const {
+  const LineSpeedConfig& ls = *config_.line_speed;
+  const double v = std::max(speed, 0.0), b = ls.braking_deceleration;
+  const double ahead = front + v * ls.reaction_time;
+  const double occupied = profile.lowestOver(rear, ahead), curve = profile.brakingCurve(ahead, b);
+  *permitted = std::min(occupied, curve);
+  *target = std::max(*permitted - ls.margin, 0.0);
+  // While the braking curve binds, the target falls at b v / v_curve (d/dt of sqrt(V^2 + 2 b d)
+  // as the front runs at v): that deceleration as a service-brake notch, so the controller's
+  // proportional part only corrects (a P controller alone would trail the curve by
+  // b / (service deceleration · gain)).
+  const double feed = curve < occupied ? -b * v / std::max(curve, 1e-9) / config_.brake.service_deceleration : 0.0;
+  return std::clamp(config_.driver.speed_gain * (*target - v) + feed, -1.0, 1.0);
+}
+
 double MultibodyDrives::command(double t, double h, double notch, double speed) {
   const MultibodyBrakeConfig& br = config_.brake;
   const double v = std::abs(speed);

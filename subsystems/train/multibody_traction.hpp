@@ -19,6 +19,7 @@
 #include "hstsim/core/cosim.hpp"
 #include "hstsim/core/schema.hpp"
 #include "hstsim/core/state_archive.hpp"
+#include "subsystems/line/line_sections.hpp"
 #include "subsystems/traction/adhesion.hpp"
 #include "subsystems/traction/effort.hpp"
 #include "subsystems/traction/mounted_drive.hpp"
@@ -157,6 +158,30 @@ struct RippleComponent {
   }
 };
 
+// The driver follows the line's speed profile (line.speed_profile) as an ATP-supervised driver
+// (or ATO) does: the permitted speed is the lowest of the profile over the whole train's
+// length (a restriction holds until the train's rear has left it; a higher speed ahead is taken
+// only then), and ahead of every drop the braking curve at `braking_deceleration` from the point
+// the train's front reaches after `reaction_time` at its present speed (the time the applied
+// notch and the brake cylinders take to build the brake up), so the train is down at the lower
+// speed where the profile says. The driver aims `margin` below the permitted speed with the
+// target-speed controller (driver.speed_gain on the speed error, plus the braking curve's own
+// deceleration fed forward as a brake notch while the curve binds); the applied notch keeps the
+// driver's jerk limit, the emergency brake its time.
+struct LineSpeedConfig {
+  double margin = 1.0;                 // m/s [chosen: 3.6 km/h, about the P controller's overshoot from its own lag]
+  double braking_deceleration = 0.5;   // m/s^2 [chosen: 55 % of the 0.9 m/s^2 full service brake, the rest the controller's headroom]
+  double reaction_time = 2.0;          // s [chosen: notch build-up at the jerk limit ~0.9 s + the brake cylinders' 0.8 s lag]
+
+  template <class V>
+  void visit(V& v) {
+    namespace s = schema;
+    v.optional("margin", margin, {"m/s", "The driver aims this far below the permitted speed (the profile over the train's length, the braking curves ahead)"}, s::nonNegative());
+    v.optional("braking_deceleration", braking_deceleration, {"m/s^2", "Deceleration of the braking curves ahead of each speed drop (below brake.service_deceleration)"}, s::positive());
+    v.optional("reaction_time", reaction_time, {"s", "The braking curve is taken at the point the train's front reaches after this time at its present speed (notch and brake build-up)"}, s::nonNegative());
+  }
+};
+
 struct MultibodyTractionConfig {
   std::vector<DrivenCarType> car_types;
   traction::DriveConfig drive;
@@ -168,6 +193,7 @@ struct MultibodyTractionConfig {
   std::vector<traction::AdhesionSection> low_adhesion;   // friction scales by chainage
   std::optional<MultibodyElectricalConfig> electrical;   // absent: an ideal supply, always collecting
   std::vector<RippleComponent> torque_ripple;            // on every motor's air-gap torque (the same phase on all)
+  std::optional<LineSpeedConfig> line_speed;            // present: the driver follows line.speed_profile
 
   template <class V>
   void visit(V& v) {
@@ -185,6 +211,11 @@ struct MultibodyTractionConfig {
     v.list("low_adhesion", low_adhesion, {"", "Low-adhesion sections: chainage ranges with a factor on the contact's friction (each wheelset reads its own chainage)"});
     v.optionalSection("electrical", electrical, {"", "Pantographs, DC link and losses of contact (absent: an ideal supply)"});
     v.list("torque_ripple", torque_ripple, {"", "Torque ripple on every motor's air-gap torque, T_e (1 + sum a_k sin(2 pi f_k t + phi_k)) (inverter/4QC harmonics the motor models do not produce)"});
+    v.optionalSection("line_speed", line_speed,
+                      {"", "The driver follows line.speed_profile (ATP-like: the lowest speed over the train's length, braking curves ahead of each drop, a margin below); "
+                           "replaces the driver's programme (its speed_gain, jerk_limit and emergency_time still apply)"});
+    v.check(!line_speed || line_speed->braking_deceleration < brake.service_deceleration, "line_speed.braking_deceleration",
+            "must be below brake.service_deceleration (the full service brake is the controller's headroom to hold the curve)");
     bool motors = false;
     for (const DrivenCarType& c : car_types) motors = motors || c.motored_axles > 0;
     v.check(motors, "car_types", "no car type has motored_axles > 0");
@@ -211,6 +242,10 @@ class MultibodyDrives {
   // The driver's notch target at time t (lead car at `chainage`, train at `speed`): the
   // programme, or the target-speed controller's clamp(gain (v* − v), −1, 1).
   double notchTarget(double t, double chainage, double speed) const;
+  // The notch target of the driver following a speed profile (config().line_speed), the train's
+  // front and rear at `front`, `rear`, its speed `speed`: the permitted speed (into *permitted)
+  // and the target (into *target), the notch clamp(gain (target - v) + feed-forward, -1, 1).
+  double lineSpeedNotch(const line::SpeedProfile& profile, double front, double rear, double speed, double* permitted, double* target) const;
   // Once per macro step from t to t + h, after updateSupply: the blending of the applied notch
   // (traction, or service brake: electric first up to its envelope × fade × regeneration limit,
   // the pneumatic demand for the rest; emergency: pneumatic only), the brake cylinders' lag over

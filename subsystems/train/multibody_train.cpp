@@ -218,7 +218,7 @@ void MultibodyTrain::evaluateEnd(std::size_t e, double t, const double* qf, cons
   const auto& dr = rear.model().description();
   const int cf = df.carbody, cr = dr.carbody;
   const vehicle::CarBody &bf = df.bodies[static_cast<std::size_t>(cf)], &br = dr.bodies[static_cast<std::size_t>(cr)];
-  const double V = free_ ? front.speedAt(t) : config_.speed, L = config_.car_spacing;
+  const double V = front.frameMotionFree() ? front.speedAt(t) : config_.speed, L = config_.car_spacing;
   const double sf = front.chainageAt(t) + bf.x0, sr = rear.chainageAt(t) + br.x0;
   const vehicle::TrackFrame Tf = vehicle::trackFrame(alignment_.at(sf), V, 0.0), Tr = vehicle::trackFrame(alignment_.at(sr), V, 0.0);
   const vehicle::FramePlacement pl = vehicle::placeRelative(Tf, Tr, sr - sf, V);
@@ -354,9 +354,20 @@ void MultibodyTrain::initialize(double t0) {
     for (std::size_t i = 0; i < cars_.size(); ++i)
       cars_[i]->setFrameMotion(t0, config_.start - static_cast<double>(i) * config_.car_spacing, config_.speed, 0.0);
   }
+  if (profile_ && ode_) throw InputError(name() + ": a speed profile needs scheme cyclic (the monolithic scheme is the constant-speed reference)");
+  if (!free_ && profile_) {
+    // The frames at the profile's speed from here on (the speed at t0 is the case's, checked equal
+    // to the profile's); the acceleration at t0 is the profile's own rate V dV/ds, so the cars'
+    // initial accelerations carry its inertial loads. Each advance then sets the step's piece.
+    const vehicle::Car& lead = *cars_.front();
+    const double s = lead.chainageAt(t0), V = lead.speedAt(t0), ds = 1e-3;
+    frame_acceleration_ = V * (profile_->at(s + ds) - profile_->at(s - ds)) / (2.0 * ds);
+    for (auto& car : cars_) car->setFrameMotion(t0, car->chainageAt(t0), V, frame_acceleration_);
+  }
   if (drives_) {
     drives_->initialize(config_.speed);
     torque_command_ = 0.0;
+    if (free_ && profile_) lineSpeedTarget(t0, config_.speed);
     for (std::size_t i = 0; i < cars_.size(); ++i) drives_->setFriction(i, t0), drives_->applyLoads(i, torque_command_);
   }
   for (auto& c : cars_) c->initialize(t0);
@@ -502,12 +513,32 @@ double MultibodyTrain::relativeMomentum() const {
 // every spin); the second returns the relative momentum the last step's constant A left
 // (deadbeat in one step, so the relative speed does not wander). Serial, in car order: the same
 // bits for any thread count and partitioning of the same cars.
+double MultibodyTrain::lineSpeedTarget(double t, double speed) {
+  // The train's front and rear: the lead car's front and the last car's rear coupler planes.
+  const double half = 0.5 * config_.car_spacing;
+  return drives_->lineSpeedNotch(*profile_, cars_.front()->chainageAt(t) + half, cars_.back()->chainageAt(t) - half, speed, &permitted_, &target_);
+}
+
+void MultibodyTrain::prescribeFrameMotion(double t, double h) {
+  // A = (V(s + (V + A h / 2) h) - V) / h by fixed-point iteration from A = 0: it contracts by
+  // |dV/ds| h / 2 (1e-5 for 0.01 1/s and 1 ms), so four iterations reach round-off. The speed at
+  // each step's end is then the profile's at the lead car's chainage there (no drift); inside the
+  // step it is linear in time, against the exact motion on a piece, V e^{k t}: a difference of
+  // O(k^2 V h^2), 1e-10 m/s. Serial and from the cars' state only: the same bits on a restart.
+  const vehicle::Car& lead = *cars_.front();
+  const double s = lead.chainageAt(t), V = lead.speedAt(t);
+  double A = 0.0;
+  for (int k = 0; k < 4; ++k) A = (profile_->at(s + (V + 0.5 * A * h) * h) - V) / h;
+  frame_acceleration_ = A;
+  for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, A);
+}
+
 void MultibodyTrain::updateFrameMotion(double t, double h) {
   frame_acceleration_ += (relativeForce() + relativeMomentum() / h) / effective_mass_;
   const double V = cars_.front()->speedAt(t);
   for (auto& car : cars_) car->setFrameMotion(t, car->chainageAt(t), V, frame_acceleration_);
   if (drives_) {
-    const double target = drives_->notchTarget(t, cars_.front()->chainageAt(t), V);
+    const double target = profile_ && drives_->config().line_speed ? lineSpeedTarget(t, V) : drives_->notchTarget(t, cars_.front()->chainageAt(t), V);
     // The longitudinal train's applied-notch law (rate-limited first-order approach), one
     // explicit step per macro step; the torque command and the brakes' demand are held over the step.
     const double step = std::clamp((target - notch_) / 0.1, -drives_->notchRate(), drives_->notchRate()) * h;
@@ -546,6 +577,7 @@ void MultibodyTrain::advance(double t, double h) {
   if (steps < 1 || std::abs(static_cast<double>(steps) * step - h) > 1e-9 * h)
     throw SolverError(name(), t, 0, "the macro step is not a multiple of the train's zhai step");
   if (free_) updateFrameMotion(t, h);
+  else if (profile_) prescribeFrameMotion(t, h);
   snapshotBoundaries();
   const int P = config_.partitions;
   std::fill(errors_.begin(), errors_.end(), nullptr);
@@ -572,7 +604,10 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
   car_series_.clear();
   for (const auto& c : cars_) car_series_.push_back(vehicle::declareCarSeries(out, *c));
   const std::string p = name() + "/";
-  if (free_)
+  if (free_ && profile_ && drives_ && drives_->config().line_speed)
+    line_speed_series_ = out.declare({p + "line_speed", "m/s", "The line-speed driver: the permitted speed (line.speed_profile over the train's length and its braking curves ahead) and the driver's target",
+                                      {"permitted", "target"}});
+  if (free_ || profile_)
     frame_series_ = out.declare({p + "frame_motion", "SI", "Free longitudinal motion: the frames' speed (m/s) and acceleration (m/s^2), the lead car's chainage (m), the driver's applied notch (-)",
                                  {"speed", "acceleration", "lead_chainage", "notch"}});
   if (drives_) {
@@ -622,9 +657,13 @@ void MultibodyTrain::declareOutputs(OutputRecorder& out) {
 
 void MultibodyTrain::recordOutputs(OutputRecorder& out) {
   for (std::size_t i = 0; i < cars_.size(); ++i) vehicle::recordCarSeries(out, *cars_[i], car_series_[i], row_);
-  if (free_) {
+  if (free_ || profile_) {
     const double r[4] = {frameSpeed(), frame_acceleration_, cars_.front()->chainageAt(t_), notch_};
     out.record(frame_series_, std::span<const double>(r, 4));
+  }
+  if (line_speed_series_ >= 0) {
+    const double r[2] = {permitted_, target_};
+    out.record(line_speed_series_, std::span<const double>(r, 2));
   }
   if (drives_) {
     const std::size_t na = drives_->axleCount();
@@ -705,6 +744,7 @@ void MultibodyTrain::saveState(StateArchive& a) const {
   for (const auto& c : cars_) c->saveState(a, c->name() + "/");
   if (ode_) ode_->saveState(a, p + "ode/");
   if (free_) a.putReals(p + "free_motion", std::vector<double>{frame_acceleration_, notch_, torque_command_});
+  if (profile_) a.putReals(p + "line_speed", std::vector<double>{frame_acceleration_, permitted_, target_});
   if (drives_) drives_->saveState(a, p + "traction/");
 }
 
@@ -733,6 +773,10 @@ void MultibodyTrain::loadState(const StateArchive& a) {
   if (free_) {
     const auto& m = a.reals(p + "free_motion", 3);
     frame_acceleration_ = m[0], notch_ = m[1], torque_command_ = m[2];
+  }
+  if (profile_) {
+    const auto& m = a.reals(p + "line_speed", 3);
+    frame_acceleration_ = m[0], permitted_ = m[1], target_ = m[2];
   }
   if (drives_) drives_->loadState(a, p + "traction/");
 }

@@ -219,6 +219,17 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   void fieldDisplacement(std::size_t mesh, std::span<double> out) const override { vehicle::carFieldDisplacement(cars_, t0_, mesh, out); }
   std::optional<StopRequest> stopRequest() const override { return vehicle::derailmentStopRequest(cars_); }
 
+  // The line's speed profile (null: none; call before initialize; it must outlive the train).
+  // longitudinal_motion prescribed: the frames run at the profile's speed at the lead car's
+  // centre, v(s), instead of the constant `speed` — the frames' acceleration enters every body's
+  // equations (d'Alembert) and the wheelsets' spin (car_model.hpp), and the held car's holding
+  // force is the traction or braking the train needs. free with traction.line_speed: the driver
+  // follows it (MultibodyDrives::lineSpeedNotch). A profile of one speed everywhere should not be
+  // given (the frames would run the same motion by another rounding).
+  void setSpeedProfile(const line::SpeedProfile* profile) { profile_ = profile; }
+  bool followsSpeedProfile() const { return profile_ != nullptr; }
+  double permittedSpeed() const { return permitted_; }  // m/s, the line-speed driver's last evaluation
+  double targetSpeed() const { return target_; }
   // longitudinal_motion free: the frames' speed and acceleration now (m/s, m/s²); the drives.
   double frameSpeed() const { return cars_.front()->speedAt(t_); }
   double frameAcceleration() const { return frame_acceleration_; }
@@ -256,11 +267,19 @@ class MultibodyTrain final : public Component, public StopSource, public FieldSo
   // free motion: the frames' acceleration for the macro step from t (the train's mean
   // acceleration, multibody_train.cpp), each car's frame piece from there; the driver's notch.
   void updateFrameMotion(double t, double h);
+  // prescribed with a speed profile: the frames' constant acceleration over the macro step from
+  // t such that their speed at its end is the profile's at the lead car's new chainage.
+  void prescribeFrameMotion(double t, double h);
+  // The line-speed driver's notch target at t (its permitted and target speeds into permitted_, target_).
+  double lineSpeedTarget(double t, double speed);
   double relativeForce() const;  // Σ m a_x + Σ J/r0 a_spin relative to the frames (N)
 
   MultibodyTrainConfig config_;
   const line::Alignment& alignment_;
   bool free_ = false;
+  const line::SpeedProfile* profile_ = nullptr;
+  double permitted_ = 0, target_ = 0;
+  int line_speed_series_ = -1;
   double frame_acceleration_ = 0, notch_ = 0, torque_command_ = 0, effective_mass_ = 0;
   std::unique_ptr<MultibodyDrives> drives_;
   int frame_series_ = -1;

@@ -212,7 +212,9 @@ TEST(TrackIrregularity, MeasuredFileRoundTripsAndBadFilesNameTheLine) {
     }
     return std::string();
   };
-  EXPECT_NE(error("0 0 0 0 0\n1 0 0 0\n").find(":2: expected five numbers"), std::string::npos);
-  EXPECT_NE(error("0 0 0 0 0\n1 0 0 0 0\n3 0 0 0 0\n4 0 0 0 0\n").find(":3: chainages must have a constant spacing"), std::string::npos);
-  EXPECT_NE(error("# unit: furlong\n").find(":1: unknown unit"), std::string::npos);
+  EXPECT_NE(error("0 0 0 0 0\n1 0 0 0\n").find(":2:8: expected five numbers"), std::string::npos);
+  EXPECT_NE(error("0 0 0 0 0\n1 0 0 0 0\n3 0 0 0 0\n4 0 0 0 0\n").find(":3:1: chainages must have a constant spacing"), std::string::npos);
+  EXPECT_NE(error("0 0 0 0 0\n1 0 0 0 0\n 0.5 0 0 0 0\n").find(":3:2: chainage must increase"), std::string::npos);
+  EXPECT_NE(error("0 0 0 0 0\n1 0 x 0 0\n").find(":2:5: expected a number, got 'x'"), std::string::npos);
+  EXPECT_NE(error("# unit: furlong\n").find(":1:9: unknown unit"), std::string::npos);
 }

@@ -10,3 +10,7 @@ hstsim_add_gtest(test_multibody_traction
   SOURCES test_multibody_traction.cpp
   LIBS hstsim_coupling hstsim_io
   LABELS validation)
+hstsim_add_gtest(test_line_speed
+  SOURCES test_line_speed.cpp
+  LIBS hstsim_coupling hstsim_io
+  LABELS validation)
