@@ -7,3 +7,8 @@ hstsim_add_gtest(test_alignment
   SOURCES test_alignment.cpp
   LIBS hstsim_subsystems hstsim_io
   LABELS unit)
+
+hstsim_add_gtest(test_line_sections
+  SOURCES test_line_sections.cpp
+  LIBS hstsim_subsystems
+  LABELS unit)
