@@ -499,12 +499,15 @@ struct CaseConfig {
         const bool free = mt.longitudinal_motion == train::LongitudinalMotion::kFree;
         if (follows) {
           // The driver follows the profile from the speed the train has; above the permitted speed
-          // at the start it would begin with an overspeed.
+          // at the start (the profile over the train, the braking curve ahead) it would begin with
+          // an overspeed no driver could have let happen.
+          const train::LineSpeedConfig& ls = *mt.traction->line_speed;
           const double front = lead0 + 0.5 * mt.car_spacing, rear = lead0 - mt.car_spacing * (static_cast<double>(mt.formation.size()) - 0.5);
-          const double permitted = p->lowestOver(rear, front);
+          const double ahead = front + mt.speed * ls.reaction_time;
+          const double permitted = std::min(p->lowestOver(rear, ahead), p->brakingCurve(ahead, ls.braking_deceleration));
           v.check(mt.speed <= permitted * (1.0 + 1e-9), "multibody_train.speed",
                   "must not exceed the line's speed at the start: line.speed_profile permits " + line::detail::num(permitted) + " m/s over the train (" +
-                      line::detail::num(rear) + " .. " + line::detail::num(front) + " m)");
+                      line::detail::num(rear) + " .. " + line::detail::num(front) + " m) and its braking curves ahead");
         } else {
           v.check(std::abs(p->at(lead0) - mt.speed) <= 1e-9 * mt.speed, "multibody_train.speed",
                   "must be the line's speed there: line.speed_profile gives " + line::detail::num(p->at(lead0)) + " m/s at " + line::detail::num(lead0) + " m");

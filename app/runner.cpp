@@ -199,6 +199,10 @@ class Run {
       for (std::size_t i = 0; i < cfg_.line->sections.size(); ++i) {
         const line::LineSection& sec = cfg_.line->sections[i];
         if (!sec.irregularity && !cfg_.line->irregularity) continue;
+        if (sec.irregularity && !sec.irregularity->file.empty()) {
+          seeds += (seeds.empty() ? "" : "; ") + std::string("line.sections[") + std::to_string(i) + "]: measured " + sec.irregularity->file;
+          continue;
+        }
         const int seed = sec.irregularity ? sec.irregularity->seed : static_cast<int>(cfg_.line->irregularity->seed);
         const int sp = static_cast<int>(sec.irregularity ? sec.irregularity->spectrum : cfg_.line->irregularity->spectrum);
         seeds += (seeds.empty() ? "" : "; ") + std::string("line.sections[") + std::to_string(i) + "]: seed " + std::to_string(seed) + " (" + spectra[sp] + ")";

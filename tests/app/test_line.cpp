@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -253,4 +254,63 @@ TEST(Line, TrackModelTakesItsStructureFromTheLineSections) {
   EXPECT_NE(cross.err.find("crh380a_8car_viaduct_350kmh.yaml:56:3: track: the model's window 2.25 .. 453.056 m crosses the boundary at 160 m between viaduct and embankment"),
             std::string::npos)
       << cross.err;
+}
+
+// The speed profile driving a free train through its driver (traction.line_speed) and a
+// section with a measured irregularity (cases/line_speed_short.yaml): kill -9 while the driver
+// takes the profile's rise (1.9 s, between the checkpoints at 1.5 and 2 s), `hstsim restart`, and
+// a run on 2 threads give bitwise the results of the uninterrupted 1-thread run (the driver's and
+// frames' state are in the checkpoint; the profile and the measured file are input). The
+// irregularity the run used equals the measured file's rails inside its section (1660 .. 1900 m,
+// a blend's half away from its ends) to the round-off of v ± c/2 (1e-18 m); the train never ran
+// above the profile.
+TEST(Line, SpeedProfileAndMeasuredSectionRestartAndThreadsBitwise) {
+  const std::string c = "cases/line_speed_short.yaml";
+  const fs::path full = lineScratch("speed_full"), killed = lineScratch("speed_killed"), two = lineScratch("speed_two");
+  const Result f = runLineCli("run " + c + " -q --overwrite -o '" + full.string() + "'");
+  ASSERT_EQ(f.code, 0) << f.err;
+  const Result k = runLineCli("run " + c + " -q --overwrite -o '" + killed.string() + "'", "HSTSIM_TEST_KILL_AT_STEP=1900");
+  EXPECT_EQ(k.code, 137) << k.err;
+  const Result kr = runLineCli("restart '" + killed.string() + "' -q");
+  ASSERT_EQ(kr.code, 0) << kr.err;
+  hstsim::test::expectIdenticalResults(results(full), results(killed));
+  const Result t = runLineCli("run " + c + " -q --overwrite --threads 2 -o '" + two.string() + "'");
+  ASSERT_EQ(t.code, 0) << t.err;
+  hstsim::test::expectIdenticalResults(results(full), results(two));
+
+  const hstsim::io::ResultsReader r(results(full));
+  const Eigen::MatrixXd ir = r.read("line/irregularity");  // chainage, vertical, cross level, alignment, gauge
+  std::ifstream file(fs::path(HSTSIM_APP_TEST_DIR) / "../../cases/lines/measured_irregularity_1650_1910.txt");
+  std::map<long, std::array<double, 4>> rails;  // by chainage in cm
+  for (std::string line; std::getline(file, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    double s;
+    std::array<double, 4> v;
+    in >> s >> v[0] >> v[1] >> v[2] >> v[3];
+    for (double& x : v) x *= 1e-3;  // # unit: mm
+    rails[std::lround(s * 100)] = v;
+  }
+  int checked = 0;
+  for (Eigen::Index i = 0; i < ir.rows(); ++i) {
+    const double s = ir(i, 0);
+    if (s < 1670.0 || s > 1890.0) continue;
+    const auto it = rails.find(std::lround(s * 100));
+    ASSERT_NE(it, rails.end()) << s;
+    const double zl = ir(i, 1) + 0.5 * ir(i, 2), zr = ir(i, 1) - 0.5 * ir(i, 2), yl = ir(i, 3) + 0.5 * ir(i, 4), yr = ir(i, 3) - 0.5 * ir(i, 4);
+    EXPECT_NEAR(zl, it->second[0], 1e-18) << s;
+    EXPECT_NEAR(zr, it->second[1], 1e-18) << s;
+    EXPECT_NEAR(yl, it->second[2], 1e-18) << s;
+    EXPECT_NEAR(yr, it->second[3], 1e-18) << s;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 881);  // 1670 .. 1890 m every 0.25 m
+  // The frames' speed against the permitted speed the driver computed, and it moved: 29 m/s held,
+  // then the rise taken.
+  const Eigen::MatrixXd fm = r.read("multibody_train/frame_motion"), ls = r.read("multibody_train/line_speed");
+  ASSERT_EQ(fm.rows(), ls.rows());
+  for (Eigen::Index i = 0; i < fm.rows(); ++i) EXPECT_LE(fm(i, 0), ls(i, 0)) << i;
+  EXPECT_EQ(ls(0, 1), 29.0);
+  EXPECT_EQ(ls(ls.rows() - 1, 1), 39.0);
+  EXPECT_GT(fm(fm.rows() - 1, 3), 0.2);  // the notch after the rise
 }
