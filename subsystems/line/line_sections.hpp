@@ -11,7 +11,9 @@
 // viaduct's flexibility) and, for a track/bridge model, where its `bridge.start`/`bridge.spans`/
 // `track.foundation` come from (structureWindow). The friction scale is the adhesion zone the
 // cars' wheelsets run on (FrictionZones: a factor on the contact's friction coefficient under
-// each wheelset, vehicle/car.hpp) and is recorded per km.
+// each wheelset, vehicle/car.hpp) and is recorded per km. A section's irregularity may be a
+// measured file instead of a spectrum. The speed profile drives a multibody train: prescribed,
+// its frames run at v(s); with traction.line_speed its driver follows it (subsystems/train/README.md).
 #include <array>
 #include <cmath>
 #include <cstdint>
