@@ -243,7 +243,7 @@ struct LineConfig {
     v.section("alignment", alignment, {"", "Horizontal alignment (straights, transitions, curves with cant) and vertical profile"});
     v.optionalSection("irregularity", irregularity, {"", "Random track irregularities (TB/T 3352 or German spectra, seeded); absent = perfect rails. With sections: the sampling (spacing, wavelengths) and the irregularity of sections without their own (start and length then come from the sections)"});
     v.list("sections", sections, {"", "The line along its chainage: consecutive sections (no gap, no overlap), each on one structure, with its own irregularity and adhesion if given"});
-    v.optional("sections_table", sections_table, {"-", "CSV table of the sections (columns from,to,structure,spans,girder,spectrum,seed,scale,friction_scale; spans as 'N*L' or 'L1 L2 ...'), relative to the case file; read into sections"});
+    v.optional("sections_table", sections_table, {"-", "CSV table of the sections (columns from,to,structure,spans,girder,spectrum,seed,scale,friction_scale,irregularity_file; spans as 'N*L' or 'L1 L2 ...'), relative to the case file; read into sections"});
     v.optionalSection("speed_profile", speed_profile, {"", "Speed vs chainage (linear between points) at the lead car's centre: a prescribed multibody train runs at it (the frames' acceleration on every body), one with traction.line_speed follows it through its driver"});
     v.optional("section_blend", section_blend, {"m", "Length of the raised-cosine join between the irregularities of neighbouring sections"}, s::nonNegative());
     std::size_t at = 0;

@@ -314,3 +314,16 @@ TEST(Line, SpeedProfileAndMeasuredSectionRestartAndThreadsBitwise) {
   EXPECT_EQ(ls(ls.rows() - 1, 1), 39.0);
   EXPECT_GT(fm(fm.rows() - 1, 3), 0.2);  // the notch after the rise
 }
+
+// The same sections from a CSV table whose measured section names its file
+// (cases/line_speed_sections.csv, column irregularity_file): the same irregularity, bit for bit.
+TEST(Line, MeasuredSectionFromACsvTableRunsLikeTheYamlSection) {
+  const fs::path yaml = lineScratch("measured_yaml"), csv = lineScratch("measured_csv");
+  const std::string c = "cases/line_speed_short.yaml";
+  const Result a = runLineCli("run " + c + " -q --overwrite -o '" + yaml.string() + "' --set simulation.duration=0.05");
+  ASSERT_EQ(a.code, 0) << a.err;
+  const Result b = runLineCli("run " + c + " -q --overwrite -o '" + csv.string() +
+                              "' --set simulation.duration=0.05 --set line.sections=[] --set line.sections_table=line_speed_sections.csv");
+  ASSERT_EQ(b.code, 0) << b.err;
+  expectSameTable(results(yaml), results(csv), "line/irregularity");
+}
