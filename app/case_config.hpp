@@ -484,11 +484,11 @@ struct CaseConfig {
       for (const auto& ct : mt.car_types) half = std::max(half, ct.bogie_semi_spacing + ct.semi_wheelbase);
       const double T0 = simulation.start_time, T1 = simulation.start_time + simulation.duration;
       double lead0 = mt.start + mt.speed * T0, lead1 = mt.start + mt.speed * T1;
-      const bool follows = mt.traction && mt.traction->line_speed;
+      const bool follows = mt.traction && mt.traction->line_speed, drives = speedProfileDrivesTrain();
       const line::SpeedProfile* p = line->speed_profile ? &*line->speed_profile : nullptr;
-      // On a profile that changes, the train runs the profile's own motion (prescribed), or at
+      // Where the profile drives the train, it runs the profile's own motion (prescribed), or at
       // most that far (the driver keeps below it).
-      if (p && (follows || !p->uniform())) lead1 = lead0 + p->chainageAfter(lead0, T1 - T0) - lead0;
+      if (drives) lead1 = p->chainageAfter(lead0, T1 - T0);
       const double s0 = lead0 - mt.car_spacing * static_cast<double>(mt.formation.size() - 1) - half, s1 = lead1 + half;
       if (!line->sections.empty())
         v.check(line->sections.front().from <= s0 && line->sections.back().to >= s1, "line.sections",
@@ -515,7 +515,7 @@ struct CaseConfig {
                   "the speed profile changes between " + line::detail::num(lead0) + " and " + line::detail::num(lead1) +
                       " m (the lead car's path) and the train's speed is free: let its driver follow the profile (multibody_train.traction.line_speed) or cut the run where the speed changes");
         }
-        if (follows || !p->uniform()) {
+        if (drives) {
           v.check(mt.scheme == train::MultibodyScheme::kCyclic, "multibody_train.scheme",
                   "a speed profile that drives the train needs scheme cyclic (the monolithic scheme is the constant-speed reference)");
           v.check(!track && !bridge, "line.speed_profile",
@@ -768,8 +768,8 @@ struct CaseConfig {
               "a pantograph runs at constant speed: vehicle.deceleration must be 0 with a pantograph on the car");
       v.check(!multibody_train || multibody_train->longitudinal_motion == train::LongitudinalMotion::kPrescribed, (key + ".car").c_str(),
               "a pantograph runs at constant speed: multibody_train.longitudinal_motion must be prescribed with a pantograph on a car");
-      v.check(!multibody_train || !line || !line->speed_profile || line->speed_profile->uniform(), (key + ".car").c_str(),
-              "a pantograph runs at constant speed: line.speed_profile must have one speed with a pantograph on a car");
+      v.check(!speedProfileDrivesTrain(), (key + ".car").c_str(),
+              "a pantograph runs at constant speed: line.speed_profile must not change over the run with a pantograph on a car");
       bool straight = line && line->alignment.vertical.empty();
       if (line)
         for (const auto& e : line->alignment.elements) straight = straight && e.type == line::AlignmentElementType::kStraight;
@@ -863,6 +863,19 @@ struct CaseConfig {
           const std::string key = "multibody_train.car_types[" + std::to_string(i) + "].flexible_carbody";
           v.check(false, key.c_str(), "car type '" + multibody_train->car_types[i].name + "': " + few);
         }
+  }
+
+  // Whether line.speed_profile drives the multibody train: its driver follows it
+  // (traction.line_speed, free motion), or, prescribed, the profile changes over the lead car's
+  // path (elsewhere the train keeps its constant-speed motion, bit for bit as without a profile).
+  bool speedProfileDrivesTrain() const {
+    if (!multibody_train || !line || !line->speed_profile) return false;
+    const auto& mt = *multibody_train;
+    if (mt.traction && mt.traction->line_speed) return mt.longitudinal_motion == train::LongitudinalMotion::kFree;
+    if (mt.longitudinal_motion != train::LongitudinalMotion::kPrescribed) return false;
+    const line::SpeedProfile& p = *line->speed_profile;
+    const double lead0 = mt.start + mt.speed * simulation.start_time;
+    return !p.constantOver(lead0, p.chainageAfter(lead0, simulation.duration));
   }
 
   // Multibody cars (vehicle or multibody_train): the distance from the last car's rear wheelset

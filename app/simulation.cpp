@@ -98,11 +98,7 @@ Simulation::Simulation(const CaseConfig& config, int threads)
                                                                irregularity_.get());
     // The line's speed profile drives the train (case_config.hpp checks where it may): its driver
     // follows it (traction.line_speed), or, prescribed, its frames run at v(s) where it changes.
-    const auto& mt = *config_.multibody_train;
-    if (const auto& p = config_.line->speed_profile)
-      if (mt.traction && mt.traction->line_speed ? mt.longitudinal_motion == train::LongitudinalMotion::kFree
-                                                 : mt.longitudinal_motion == train::LongitudinalMotion::kPrescribed && !p->uniform())
-        multibody_train_->setSpeedProfile(&*p);
+    if (config_.speedProfileDrivesTrain()) multibody_train_->setSpeedProfile(&*config_.line->speed_profile);
     if (!config_.track) scheduler_.add(*multibody_train_);
   }
   if (vehicle_ || multibody_train_) {
