@@ -1,4 +1,4 @@
-# expect: line_speed_free_programme.yaml:18:18: line.speed_profile: the speed profile changes between 100 and 121.87 m (the lead car's path) and the train's speed is free
+# expect: line_speed_free_programme.yaml:18:18: line.speed_profile: the speed profile changes between 100 and 124 m (the lead car's path) and the train's speed is free
 # A free train with a notch programme on a profile that changes: its driver would ignore it.
 case:
   name: broken
