@@ -17,3 +17,8 @@ hstsim_add_gtest(test_section_statistics_unit
   SOURCES test_section_statistics_unit.cpp ../catenary/allocation_counter.cpp
   LIBS hstsim_subsystems hstsim_io
   LABELS unit)
+
+hstsim_add_gtest(test_line_sections
+  SOURCES test_line_sections.cpp
+  LIBS hstsim_subsystems
+  LABELS unit)
