@@ -196,12 +196,6 @@ void SlabFe::setBaseMotion(std::span<const MortarBaseMotion> base) {
   updateBaseLoad();
 }
 
-void SlabFe::clearInputs() {
-  std::fill(loads_.begin(), loads_.end(), FastenerLoad{});
-  std::fill(base_.begin(), base_.end(), MortarBaseMotion{});
-  base_load_.setZero();
-}
-
 void SlabFe::updateBaseLoad() {
   const MortarLayer& m = config_.mortar;
   base_load_.setZero();

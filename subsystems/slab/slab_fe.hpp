@@ -108,9 +108,6 @@ class SlabFe final : public SecondOrderSystem {
   // at the nodes' positions. Held until the next call.
   void setBaseMotion(std::span<const MortarBaseMotion> base);
   const std::vector<MortarBaseMotion>& baseMotion() const { return base_; }
-  // Back to the inputs of a new model (no fastener loads, base at rest): a slab reused in a new
-  // window (track::TrackStructureModel's donor) is then the slab its constructor would build.
-  void clearInputs();
 
   // Consistent nodal forces the mortar exerts on the base under each node (+x, +y, +z; a
   // slab pressed down pushes the base down: negative z), written into `out` (3·nodeCount():

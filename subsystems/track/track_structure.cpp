@@ -50,32 +50,13 @@ slab::SlabConfig baseSlabConfig(const TrackConfig& c) {
 
 }  // namespace
 
-namespace {
-// The donor's plate starting at `start` exactly, taken out of `pool` (nullptr: none).
-std::unique_ptr<slab::SlabFe> takePlate(std::vector<std::unique_ptr<slab::SlabFe>>* pool, double start) {
-  if (!pool) return nullptr;
-  for (auto& p : *pool)
-    if (p && p->config().start == start) {
-      std::unique_ptr<slab::SlabFe> out = std::move(p);
-      out->clearInputs();
-      return out;
-    }
-  return nullptr;
-}
-}  // namespace
-
 TrackStructureModel::TrackStructureModel(const TrackConfig& config, const bridge::ViaductConfig* viaduct, bridge::SpanRange spans)
-    : TrackStructureModel(config, viaduct, spans, nullptr) {}
-
-TrackStructureModel::TrackStructureModel(const TrackConfig& config, const bridge::ViaductConfig* viaduct, bridge::SpanRange spans,
-                                         TrackStructureModel* donor)
     : config_(config) {
   slab::validate(config_.slab, "track.slab");
   for (int j = 0; j < config_.slab_count; ++j) {
     slab::SlabConfig s = config_.slab;
     s.start = config_.slabStart(j);
-    std::unique_ptr<slab::SlabFe> reused = takePlate(donor ? &donor->slabs_ : nullptr, s.start);
-    slabs_.push_back(reused ? std::move(reused) : std::make_unique<slab::SlabFe>(s));
+    slabs_.push_back(std::make_unique<slab::SlabFe>(s));
   }
   slab_dofs_ = slabs_.front()->dofCount();
   foundation_offset_ = slab_dofs_ * config_.slab_count;
@@ -113,8 +94,7 @@ TrackStructureModel::TrackStructureModel(const TrackConfig& config, const bridge
       if (k < 0) continue;
       slab::SlabConfig s = b;
       s.start = config_.slabStart(j);
-      std::unique_ptr<slab::SlabFe> reused = takePlate(donor ? &donor->bases_ : nullptr, s.start);
-      bases_[static_cast<std::size_t>(k)] = reused ? std::move(reused) : std::make_unique<slab::SlabFe>(s);
+      bases_[static_cast<std::size_t>(k)] = std::make_unique<slab::SlabFe>(s);
     }
     base_dofs_ = bases_.front()->dofCount();
   }
@@ -432,10 +412,10 @@ bridge::SpanRange TrackStructure::spanWindowFor(const TrackConfig& c) const {
   return bridge::spanWindow(*viaduct_config_, c.start, c.windowLength(), c.window.boundary_spans);
 }
 
-void TrackStructure::rebuild(const TrackConfig& config, bridge::SpanRange spans, TrackStructureModel* donor) {
+void TrackStructure::rebuild(const TrackConfig& config, bridge::SpanRange spans) {
   integrator_.reset();
   spans_ = spans;
-  model_ = std::make_unique<TrackStructureModel>(config, viaduct_config_ ? &*viaduct_config_ : nullptr, spans, donor);
+  model_ = std::make_unique<TrackStructureModel>(config, viaduct_config_ ? &*viaduct_config_ : nullptr, spans);
   if (ground_) model_->setGroundMotion(*ground_);
   if (deck_load_) {
     deck_load_->attach(*model_->viaduct());
@@ -462,15 +442,14 @@ void TrackStructure::shiftWindow(double t, int slabs) {
   const Vector q_old = displacement(), v_old = velocity();
   carried_ += integrator_->statistics();
   integrator_.reset();
-  // Kept until the state is mapped (its layout; the slabs the new window shares move over).
-  const std::unique_ptr<TrackStructureModel> old_model = std::move(model_);
+  const std::unique_ptr<const TrackStructureModel> old_model = std::move(model_);  // kept until the state is mapped
   const TrackStructureModel& old = *old_model;
   const int n = old.slabCount();
   const Index ns = old.slabDofs(), fo = old.foundationOffset();
   const Index nb = old.viaduct() ? 0 : (old.dofCount() - fo) / n;  // base plate DOFs per slab
   TrackConfig c = old.config();
   c.start += slabs * c.slabPitch();
-  rebuild(c, spanWindowFor(c), old_model.get());
+  rebuild(c, spanWindowFor(c));
   const TrackStructureModel& m = *model_;
   Vector q = Vector::Zero(m.dofCount()), v = Vector::Zero(m.dofCount());
   const Index nf = m.dofCount() - fo;

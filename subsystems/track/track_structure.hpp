@@ -34,13 +34,6 @@ class TrackStructureModel final : public SecondOrderSystem {
   // modelled spans of it (default: all). Throws InputError (key under track.) when the slabs
   // do not lie on the modelled spans.
   TrackStructureModel(const TrackConfig& config, const bridge::ViaductConfig* viaduct, bridge::SpanRange spans = {});
-  // The same after a window shift: `donor` is the previous window's model, built from the same
-  // configuration but for its `start`. Its slabs (and base plates) whose start equals, bit for
-  // bit, one of the new window's are moved over instead of rebuilt — the slab a constructor
-  // would build, at a fraction of the cost; the donor keeps its layout (counts, offsets, viaduct)
-  // for mapping the state, not those slabs.
-  TrackStructureModel(const TrackConfig& config, const bridge::ViaductConfig* viaduct, bridge::SpanRange spans,
-                      TrackStructureModel* donor);
 
   const SparseMatrix& mass() const override { return M_; }
   const SparseMatrix& damping() const override { return C_; }
@@ -201,7 +194,7 @@ class TrackStructure final : public Component, public bridge::DeckMotionSource {
 
  private:
   IntegratorStatistics carried_;  // of the integrators before window shifts
-  void rebuild(const TrackConfig& config, bridge::SpanRange spans, TrackStructureModel* donor = nullptr);
+  void rebuild(const TrackConfig& config, bridge::SpanRange spans);
   // The span window the slab row of `config` needs (the whole viaduct without window.span_window).
   bridge::SpanRange spanWindowFor(const TrackConfig& config) const;
 
