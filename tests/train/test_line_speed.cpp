@@ -23,6 +23,7 @@ using namespace hstsim::train;
 namespace {
 
 using multibody_test::fixture;
+using multibody_test::kineticEnergy;
 using multibody_test::trainConfig;
 
 // 40 m/s, down to 30 m/s over 1200 .. 1250 m (steeper than any braking curve: the curve binds
@@ -69,25 +70,6 @@ double leadSpeed(const MultibodyTrain& t) {
 double leadChainage(const MultibodyTrain& t) {
   const vehicle::Car& c = t.car(0);
   return c.chainageAt(c.time()) + c.q()(6 * c.model().description().carbody);
-}
-
-// Kinetic energy relative to the ground (test_multibody_traction.cpp's): every body's translation
-// and rotation, the wheelsets' spin V/r0 + its perturbation.
-double kineticEnergy(const MultibodyTrain& train) {
-  const double V = train.frameSpeed(), r0 = fixture().contact.rollingRadius();
-  double e = 0;
-  for (std::size_t i = 0; i < train.carCount(); ++i) {
-    const vehicle::Car& c = train.car(i);
-    const auto& bodies = c.model().description().bodies;
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
-      const auto& b = bodies[k];
-      const double* v = c.v().data() + 6 * k;
-      const double vx = V + v[0], wy = v[4] + (b.wheelset ? V / r0 : 0.0);
-      e += 0.5 * b.mass * (vx * vx + v[1] * v[1] + v[2] * v[2]);
-      e += 0.5 * (b.inertia[0] * v[3] * v[3] + b.inertia[1] * wy * wy + b.inertia[2] * v[5] * v[5]);
-    }
-  }
-  return e;
 }
 
 // From 0 to `split`, a checkpoint, a new train restarted from it to `end` on `threads` threads.

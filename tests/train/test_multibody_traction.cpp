@@ -35,6 +35,7 @@ namespace {
 
 using multibody_test::Fixture;
 using multibody_test::fixture;
+using multibody_test::kineticEnergy;
 using multibody_test::trainConfig;
 
 // One motor car, four motored axles, torque-source motors; the whole train's effort `force`
@@ -297,26 +298,6 @@ TEST(MultibodyTraction, TractionTransfersAxleLoadAsTheBogieMomentBalanceGives) {
   }
 }
 
-namespace {
-// Kinetic energy of the train relative to the ground: every body's translation (the frames at
-// V along x) and rotation (the wheelsets' spin V/r0 + its perturbation), straight level track.
-double kineticEnergy(const MultibodyTrain& train) {
-  const double V = train.frameSpeed(), r0 = fixture().contact.rollingRadius();
-  double e = 0;
-  for (std::size_t i = 0; i < train.carCount(); ++i) {
-    const vehicle::Car& c = train.car(i);
-    const auto& bodies = c.model().description().bodies;
-    for (std::size_t k = 0; k < bodies.size(); ++k) {
-      const auto& b = bodies[k];
-      const double* v = c.v().data() + 6 * k;
-      const double vx = V + v[0], wy = v[4] + (b.wheelset ? V / r0 : 0.0);
-      e += 0.5 * b.mass * (vx * vx + v[1] * v[1] + v[2] * v[2]);
-      e += 0.5 * (b.inertia[0] * v[3] * v[3] + b.inertia[1] * wy * wy + b.inertia[2] * v[5] * v[5]);
-    }
-  }
-  return e;
-}
-}  // namespace
 
 // (d) Energy: the drives' work on the wheelsets and bogie frames ∫Σ T_axle (ω_w − θ̇_bogie) dt
 // goes into the train's kinetic energy and the creep dissipation of all wheels; on the motor
